@@ -1,5 +1,7 @@
 // rollbench — the rolling-velocity definitions: verification.md A2 table and the Kuhn–Bagi
 // identity of laws.md §3.
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "test_support.hpp"
@@ -74,6 +76,38 @@ TEST(RollingVelocity, WallContactIsFinite) {
   EXPECT_DOUBLE_EQ(k.R_star, k.a_i);
   EXPECT_TRUE(std::isfinite(k.I_r));
   EXPECT_DOUBLE_EQ(k.I_r, b.I + b.m * k.a_i * k.a_i);
+}
+
+// The contact frame's turn uses a branch-free sin/cos (vec3.hpp) so that the solver's contact
+// loop vectorises. Reference: the C library's correctly rounded-to-within-1-ulp std::cos/std::sin.
+// Error model: Cody–Waite reduction error ≈ |q| ulp(π/2)·2⁻⁵³·… plus ≤ 2 ulp from the Horner sums
+// and the quadrant selects; asserted: |error| ≤ 4 ulp of 1 (absolute 8.9e-16) for |φ| ≤ 10³,
+// and exactly (1, 0) at φ = 0 so that a non-turning frame leaves a history bit-for-bit unchanged.
+TEST(FrameTurn, BranchlessSinCosMatchesLibm) {
+  double worst = 0.0, worst_phi = 0.0;
+  std::uint64_t state = 12345;
+  for (int n = 0; n < 200000; ++n) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = static_cast<double>(state >> 11) * 0x1.0p-53;  // [0, 1)
+    // log-uniform magnitudes 1e-12 .. 1e3, both signs: per-step turns and large angles
+    const double phi = (n % 2 ? -1.0 : 1.0) * std::pow(10.0, -12.0 + 15.0 * u);
+    double c, s;
+    sincos_branchless(phi, c, s);
+    const double err = std::max(std::abs(c - std::cos(phi)), std::abs(s - std::sin(phi)));
+    if (err > worst) { worst = err; worst_phi = phi; }
+  }
+  EXPECT_LE(worst, 4.0 * 2.220446049250313e-16) << "worst at phi = " << worst_phi;
+  double c, s;
+  sincos_branchless(0.0, c, s);
+  EXPECT_EQ(c, 1.0);
+  EXPECT_EQ(s, 0.0);
+  // quadrants: exact values at multiples of π/2 within the same bound
+  for (int q = -8; q <= 8; ++q) {
+    const double phi = q * 1.5707963267948966;
+    sincos_branchless(phi, c, s);
+    EXPECT_NEAR(c, std::cos(phi), 4.0 * 2.220446049250313e-16) << "q = " << q;
+    EXPECT_NEAR(s, std::sin(phi), 4.0 * 2.220446049250313e-16) << "q = " << q;
+  }
 }
 
 }  // namespace

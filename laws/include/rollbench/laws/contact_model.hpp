@@ -61,7 +61,7 @@ struct ContactModel {
     out.force_i = out.normal.f * k.n + out.tangential.f;
     const Vec3 nxf = cross(k.n, out.tangential.f);
     out.torque_i = -k.a_i * nxf + out.rolling.torque_i + out.twisting.torque_i;
-    out.torque_j = std::isinf(k.a_j) ? Vec3{} : -k.a_j * nxf + out.rolling.torque_j + out.twisting.torque_j;
+    out.torque_j = select(std::isinf(k.a_j), Vec3{}, -k.a_j * nxf + out.rolling.torque_j + out.twisting.torque_j);
     return out;
   }
 };

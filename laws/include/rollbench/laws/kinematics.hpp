@@ -39,6 +39,7 @@ struct ContactGeometry {
   double a_i = 0, a_j = 0;  // lever arms to the contact point, m (wall: a_j = ∞)
   double ai_over_dist = 0;  // a_i/|x_i − x_j| (wall: 0)
   double aj_over_dist = 0;  // a_j/|x_i − x_j| (wall: 1)
+  double inv_dist = 0;      // 1/|x_i − x_j| (wall: 0)
 };
 
 // Sphere (or disk) i against sphere (or disk) j. Requires x_i ≠ x_j.
@@ -46,12 +47,14 @@ inline ContactGeometry sphere_sphere_geometry(const Body& i, const Body& j) {
   ContactGeometry g;
   const Vec3 d = i.x - j.x;
   g.dist = norm(d);
-  g.n = d / g.dist;
+  // one division per contact; the rest are products with 1/|d|
+  g.inv_dist = 1.0 / g.dist;
+  g.n = g.inv_dist * d;
   g.delta = i.R + j.R - g.dist;
   g.a_i = i.R - 0.5 * g.delta;
   g.a_j = j.R - 0.5 * g.delta;
-  g.ai_over_dist = g.a_i / g.dist;
-  g.aj_over_dist = g.a_j / g.dist;
+  g.ai_over_dist = g.a_i * g.inv_dist;
+  g.aj_over_dist = g.a_j * g.inv_dist;
   return g;
 }
 
@@ -66,6 +69,7 @@ inline ContactGeometry sphere_wall_geometry(const Body& i, const Vec3& p, const 
   g.a_j = std::numeric_limits<double>::infinity();
   g.ai_over_dist = 0.0;
   g.aj_over_dist = 1.0;
+  g.inv_dist = 0.0;
   return g;
 }
 
@@ -99,9 +103,9 @@ struct ContactKinematics {
 namespace detail {
 // a·ω for a lever arm a that may be infinite (a wall): a wall does not spin, and the limit of
 // the product is then zero.
-inline Vec3 lever_times(double a, const Vec3& w) { return std::isinf(a) ? Vec3{} : a * w; }
-// x y/(x + y), the limit x for y = ∞.
-inline double harmonic_product(double x, double y) { return x / (1.0 + x / y); }
+inline Vec3 lever_times(double a, const Vec3& w) { return select(std::isinf(a), Vec3{}, a * w); }
+// x y/(x + y), the limit x for y = ∞ (a select, not a branch: vectorisable; one division).
+inline double harmonic_product(double x, double y) { return std::isinf(y) ? x : x * y / (x + y); }
 }  // namespace detail
 
 inline ContactKinematics make_kinematics(const ContactGeometry& g, const Body& i, const Body& j, double dt) {
@@ -126,7 +130,7 @@ inline ContactKinematics make_kinematics(const ContactGeometry& g, const Body& i
   k.v_t = k.v_c - vcn * g.n;
   const Vec3 v_ij_t = tangential_part(v_ij, g.n);
   // ṅ = (v_i − v_j)_t/|x_i − x_j|; a ṅ written as (a/|x_i − x_j|)(v_i − v_j)_t
-  k.n_dot = std::isinf(g.dist) ? Vec3{} : v_ij_t / g.dist;
+  k.n_dot = g.inv_dist * v_ij_t;
   k.andot_i = g.ai_over_dist * v_ij_t;
   k.andot_j = g.aj_over_dist * v_ij_t;
   k.w_rel = i.w - j.w;
@@ -136,7 +140,7 @@ inline ContactKinematics make_kinematics(const ContactGeometry& g, const Body& i
   k.m_eff = detail::harmonic_product(i.m, j.m);
   const double Ji = i.I + i.m * g.a_i * g.a_i;
   const double Jj = j.I + j.m * g.a_j * g.a_j;  // ∞ for a wall
-  k.I_r = 1.0 / (1.0 / Ji + 1.0 / Jj);
+  k.I_r = detail::harmonic_product(Ji, Jj);
   k.dt = dt;
   return k;
 }
@@ -152,10 +156,11 @@ inline ContactKinematics make_kinematics(const ContactGeometry& g, const Body& i
 // does) makes the history objective for both rotation axes. Length and tangent plane are kept
 // exactly; the composition is first-order accurate in Δt like the projection.
 inline Vec3 history_to_current_frame(const Vec3& xi, const ContactKinematics& k) {
-  const Vec3 p = project_keep_length(xi, k.n);
-  const double phi = k.w_mean_n * k.dt;
-  if (phi == 0.0) return p;
-  return std::cos(phi) * p + std::sin(phi) * cross(k.n, p);
+  Vec3 p = project_keep_length(xi, k.n);  // not const: see law.hpp on const aggregates
+  double c, s;
+  sincos_branchless(k.w_mean_n * k.dt, c, s);
+  // ξ ← cos φ ξ + sin φ (n × ξ); φ = 0 gives ξ exactly (c = 1, s = 0)
+  return c * p + s * cross(k.n, p);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -17,6 +17,12 @@
 // by the reset, ½k(|ξ_trial|² − |ξ_reset|²), divided by Δt. With the work on the spring taken
 // by the trapezoidal rule, stored-energy change plus dissipation equals work exactly; with
 // end-of-step forces the two differ by ½k|Δξ|² per step (first order in Δt).
+//
+// Written for vectorising compilers: the laws the solver's hot loop uses take both sides of a
+// stick/slip or push/release decision and select (vec3.hpp `select`), instead of branching; and
+// an aggregate returned by a function is held in a non-const local — GCC 12 does not scalarise a
+// const aggregate initialised through a call's return slot ("store to a read-only decl"), which
+// leaves the whole contact in memory and the loop scalar.
 #pragma once
 
 #include <cmath>
@@ -98,24 +104,26 @@ struct SliderStep {
 
 inline SliderStep spring_dashpot_slider(Vec3& xi, const Vec3& v, double k, double gamma, double f_static,
                                         double f_dynamic, double dt) {
+  // Both branches (stick, slip) are evaluated and selected, without control flow, so that a
+  // loop over many contacts vectorises; the results are those of the branched form.
   SliderStep out;
   xi += dt * v;
   const Vec3 f0 = -k * xi - gamma * v;
   const double f0_len = norm(f0);
-  double slip_energy = 0.0;
-  if (f0_len > f_static) {
-    const double e_trial = 0.5 * k * norm2(xi);
-    out.f = (f_dynamic / f0_len) * f0;
-    // ξ = −(f + γ v)/k keeps the spring consistent with the force at the limit. A spring of zero
-    // stiffness (Mindlin k_t = 8 G* sqrt(R* δ) at δ → 0) carries no force: its elongation is
-    // reset to zero instead of dividing by k = 0.
-    xi = k > 0.0 ? (-1.0 / k) * (out.f + gamma * v) : Vec3{};
-    slip_energy = e_trial - 0.5 * k * norm2(xi);
-    out.slipping = true;
-  } else {
-    out.f = f0;
-  }
-  out.stored_energy = 0.5 * k * norm2(xi);
+  const bool slip = f0_len > f_static;
+  const double e_trial = 0.5 * k * norm2(xi);
+  // slip: f = f_dynamic f̂0; stick: f = f0 (scale 1 is exact)
+  const double scale = slip ? f_dynamic / f0_len : 1.0;
+  out.f = scale * f0;
+  // ξ = −(f + γ v)/k keeps the spring consistent with the force at the limit. A spring of zero
+  // stiffness (Mindlin k_t = 8 G* sqrt(R* δ) at δ → 0) carries no force: its elongation is
+  // reset to zero instead of dividing by k = 0.
+  const Vec3 xi_reset = select(k > 0.0, (-1.0 / k) * (out.f + gamma * v), Vec3{});
+  xi = select(slip, xi_reset, xi);
+  const double e_after = 0.5 * k * norm2(xi);
+  const double slip_energy = slip ? e_trial - e_after : 0.0;
+  out.slipping = slip;
+  out.stored_energy = e_after;
   out.power_dissipated = gamma * norm2(v) + (dt > 0.0 ? slip_energy / dt : 0.0);
   return out;
 }

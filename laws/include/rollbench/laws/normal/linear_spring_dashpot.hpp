@@ -53,14 +53,11 @@ struct LinearSpringDashpot {
     out.f_limit = f_el;
     out.k_n = p.k_n;
     out.stored_energy = 0.5 * p.k_n * k.delta * k.delta;
-    if (f_total > 0.0) {
-      out.f = f_total;
-      out.power_dissipated = gamma * k.delta_dot * k.delta_dot;
-    } else {
-      // F_n = 0: the spring's released power −F_el δ̇ goes nowhere but out of the ledger.
-      out.f = 0.0;
-      out.power_dissipated = -f_el * k.delta_dot;
-    }
+    // F_n = 0 (no tension): the spring's released power −F_el δ̇ goes nowhere but out of the
+    // ledger. Selects, not branches (vectorisable).
+    const bool pushing = f_total > 0.0;
+    out.f = pushing ? f_total : 0.0;
+    out.power_dissipated = pushing ? gamma * k.delta_dot * k.delta_dot : -f_el * k.delta_dot;
     return out;
   }
 };

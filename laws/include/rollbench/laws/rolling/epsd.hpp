@@ -76,13 +76,13 @@ struct Epsd {
     // M^k += −k_r Δθ_r, Δθ_r = ω_rel,t Δt
     s.M += (-k_r * k.dt) * k.w_rel_t;
     const double m2 = norm2(s.M);
-    double slip_energy = 0.0;
-    if (m2 > M_m * M_m) {
-      const double m = std::sqrt(m2);
-      s.M = (M_m / m) * s.M;
-      if (k_r > 0.0) slip_energy = (m2 - M_m * M_m) / (2.0 * k_r);
-      out.slipping = true;
-    }
+    // at the limit the spring torque is scaled back to |M| = M_m (a select, not a branch:
+    // vectorisable; scale 1 when elastic is exact)
+    const bool slip = m2 > M_m * M_m;
+    const double scale = slip ? M_m / std::sqrt(m2) : 1.0;
+    s.M = scale * s.M;
+    const double slip_energy = slip && k_r > 0.0 ? (m2 - M_m * M_m) / (2.0 * k_r) : 0.0;
+    out.slipping = slip;
     // C_r = η_r 2 sqrt(I_r k_r), times f at full mobilisation
     const double C_r = p.eta_r * 2.0 * std::sqrt(k.I_r * k_r) * (out.slipping ? p.f : 1.0);
     // q_i = M^k − C_r ω_rel,t

@@ -57,7 +57,7 @@ struct TangentialSpringDashpotSlider {
   TangentialOutput evaluate(const ContactKinematics& k, const NormalOutput& fn, State& s) const {
     const double kt = (p.use_normal_stiffness != 0.0) ? fn.k_t : p.k_t;
     s.xi = history_to_current_frame(s.xi, k);
-    const SliderStep st = spring_dashpot_slider(s.xi, k.v_t, kt, p.gamma_t, p.mu_s * fn.f_limit,
+    SliderStep st = spring_dashpot_slider(s.xi, k.v_t, kt, p.gamma_t, p.mu_s * fn.f_limit,
                                                 p.mu_d * fn.f_limit, k.dt);
     return {st.f, st.power_dissipated, st.stored_energy, st.slipping};
   }

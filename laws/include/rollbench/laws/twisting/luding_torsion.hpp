@@ -54,7 +54,7 @@ struct LudingTorsion {
     // v_o = R* ω_rel·n; the scalar slider is the vector one on a line
     const double v_o = k.R_star * k.w_rel_n;
     Vec3 xi{s.xi_o, 0.0, 0.0};
-    const SliderStep st = spring_dashpot_slider(xi, Vec3{v_o, 0.0, 0.0}, p.k_o, p.gamma_o, p.mu_o_s * fn.f_limit,
+    SliderStep st = spring_dashpot_slider(xi, Vec3{v_o, 0.0, 0.0}, p.k_o, p.gamma_o, p.mu_o_s * fn.f_limit,
                                                 p.mu_o_d * fn.f_limit, k.dt);
     s.xi_o = xi.x;
     TorqueOutput out;

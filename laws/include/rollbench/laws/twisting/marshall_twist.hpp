@@ -63,7 +63,7 @@ struct MarshallTwist {
     const double g_tw = 0.5 * p.gamma_t * a2;
     const double mu_tw = (2.0 / 3.0) * p.mu_t * std::sqrt(a2);
     Vec3 th{s.theta_tw, 0.0, 0.0};
-    const SliderStep st = spring_dashpot_slider(th, Vec3{k.w_rel_n, 0.0, 0.0}, k_tw, g_tw, mu_tw * fn.f_limit,
+    SliderStep st = spring_dashpot_slider(th, Vec3{k.w_rel_n, 0.0, 0.0}, k_tw, g_tw, mu_tw * fn.f_limit,
                                                 mu_tw * fn.f_limit, k.dt);
     s.theta_tw = th.x;
     TorqueOutput out;
