@@ -7,11 +7,22 @@ target_link_libraries(rollbench_assemblies PUBLIC rollbench::laws OpenMP::OpenMP
   PRIVATE rollbench_warnings)
 # Speed: the step loop is compiled per model; -fno-math-errno lets loop-invariant libm calls
 # (e.g. a law's log e) be hoisted and sqrt be one instruction; -ffp-contract=off keeps results
-# independent of FMA contraction, so the 1- and 2-thread paths stay bit-identical.
+# independent of FMA contraction, so the 1- and 2-thread paths (and the vector and scalar forms
+# of the contact loop) stay bit-identical; -fno-trapping-math lets the compiler evaluate both
+# sides of a law's select (no FP exception is ever enabled here), so the contact loop vectorises;
+# 512-bit vectors where the CPU has them (measured 4.7x on the contact evaluation, 8 lanes);
+# -fno-tree-loop-distribute-patterns: a law output that is constant zero (e.g. no twisting)
+# would otherwise be split off the contact loop as a memset, which stops its vectorisation.
 option(ROLLBENCH_NATIVE "compile the assembly solver for this machine's CPU (-march=native)" ON)
-target_compile_options(rollbench_assemblies PRIVATE -O3 -fno-math-errno -ffp-contract=off)
+target_compile_options(rollbench_assemblies PRIVATE -O3 -fno-math-errno -fno-trapping-math -ffp-contract=off
+  -fno-tree-loop-distribute-patterns)
 if(ROLLBENCH_NATIVE)
   target_compile_options(rollbench_assemblies PRIVATE -march=native)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-mprefer-vector-width=512 ROLLBENCH_HAS_VECTOR_WIDTH_FLAG)
+  if(ROLLBENCH_HAS_VECTOR_WIDTH_FLAG)
+    target_compile_options(rollbench_assemblies PRIVATE -mprefer-vector-width=512)
+  endif()
 endif()
 
 if(BUILD_TESTING)

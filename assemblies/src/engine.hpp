@@ -392,21 +392,139 @@ class Engine {
     a.diss[3] += out.twisting.power_dissipated;
   }
 
-  // The hot loop. Everything it reads is copied into locals first (model included), so that
-  // no store to the force or history arrays can alias it and loop invariants (e.g. the normal
-  // law's log e) are hoisted.
+  // The hot loop, over windows of kChunk listed pairs, in four passes:
+  //  1. separations (vectorised): d = x_i − x_j (periodic and LE image) and whether the pair
+  //     touches, for every listed pair of the window, particles read by index (AVX-512 gathers);
+  //  2. compaction and gather (scalar, branch-free: whether a listed pair touches is a coin flip
+  //     for the branch predictor, ~40 % do not): the touching pairs' particle data and history
+  //     copied into per-component arrays; pairs that separated in this step are released;
+  //  3. evaluate (vectorised): the model's law code on every touching pair of the window. The
+  //     loop has no control flow (the hot laws are written with selects, law.hpp) and reads only
+  //     the chunk's arrays: GCC vectorises it, 8 contacts per AVX-512 instruction;
+  //  4. scatter (scalar, pair order): history back, forces and torques to the particles (or to
+  //     per-pair slots with threads), ledger and stress sums in pair order.
+  // The vector and scalar forms of a loop give identical bits (IEEE +−×÷√, no FMA contraction),
+  // so results do not depend on where a pair falls in a vector. Everything read is copied into
+  // locals first (model included), so that no store to the force or history arrays can alias it
+  // and loop invariants (e.g. the normal law's log e) are hoisted.
+  static constexpr int kChunk = 128;
+  struct Chunk {
+    int n = 0;  // touching pairs in the chunk
+    // pass 1, per listed pair q of the window
+    double sep[3][kChunk], image[kChunk], touching[kChunk];  // doubles: one vector width
+    // passes 2–4, per touching pair c
+    std::int32_t k[kChunk], i[kChunk], j[kChunk];
+    double s[kChunk];
+    double d[3][kChunk], vi[3][kChunk], vj[3][kChunk], wi[3][kChunk], wj[3][kChunk];
+    double Ri[kChunk], Rj[kChunk], mi[kChunk], mj[kChunk], Ii[kChunk], Ij[kChunk];
+    State h[kChunk];
+    double F[3][kChunk], Ti[3][kChunk], Tj[3][kChunk];
+    double diss[4][kChunk], stored[4][kChunk];
+    double slip_t[kChunk], slip_r[kChunk];
+  };
+
+  // Pass 1. Member loads by index (an aggregate copy of a particle's Vec3 would not vectorise).
+  void separations(std::size_t w0, int nw, Chunk& __restrict b) const {
+    const bool le = lees();
+    const double Lx = L[0], Ly = L[1], Lg = L[G], iLx = 1.0 / L[0], iLy = 1.0 / L[1], off = lees_offset;
+    const std::int32_t* __restrict ppi = pi.data() + w0;
+    const std::int32_t* __restrict ppj = pj.data() + w0;
+    const Vec3* __restrict px = x.data();
+    const double* __restrict pR = R.data();
+    for (int q = 0; q < nw; ++q) {
+      const std::int32_t i = ppi[q], j = ppj[q];
+      double d[3] = {px[i].x - px[j].x, px[i].y - px[j].y, px[i].z - px[j].z};
+      // minimum image; LE: j's image across g is shifted by the offset (s = ±1)
+      const double dg = d[G];
+      const double s = le ? (dg > 0.5 * Lg ? 1.0 : (dg < -0.5 * Lg ? -1.0 : 0.0)) : 0.0;
+      d[G] -= s * Lg;
+      d[0] -= s * off;
+      d[0] -= Lx * std::nearbyint(d[0] * iLx);
+      if constexpr (DIM == 3) d[1] -= Ly * std::nearbyint(d[1] * iLy);
+      const double sum_r = pR[i] + pR[j];
+      b.sep[0][q] = d[0]; b.sep[1][q] = d[1]; b.sep[2][q] = d[2];
+      b.image[q] = s;
+      b.touching[q] = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < sum_r * sum_r ? 1.0 : 0.0;
+    }
+  }
+
+  // Pass 3. Body i sits at d, body j at the origin: the geometry sees x_i − x_j = d exactly.
   // flatten: inline the whole contact model (GCC would otherwise keep ContactModel::evaluate
   // out of line — measured with perf: 54 % of the time in the call, libm log per contact).
+  template <bool Measure>
+  [[gnu::flatten]] static void evaluate_chunk(const Model& mdl_in, Chunk& __restrict b, double dt) {
+    const Model mdl = mdl_in;
+    const int n = b.n;
+    for (int c = 0; c < n; ++c) {
+      const Body bi{{b.d[0][c], b.d[1][c], b.d[2][c]}, {b.vi[0][c], b.vi[1][c], b.vi[2][c]},
+                    {b.wi[0][c], b.wi[1][c], b.wi[2][c]}, b.Ri[c], b.mi[c], b.Ii[c]};
+      const Body bj{{0.0, 0.0, 0.0}, {b.vj[0][c], b.vj[1][c], b.vj[2][c]},
+                    {b.wj[0][c], b.wj[1][c], b.wj[2][c]}, b.Rj[c], b.mj[c], b.Ij[c]};
+      // not const: see law.hpp on const aggregates (they would stay in memory, unvectorised)
+      ContactGeometry geo = sphere_sphere_geometry(bi, bj);
+      ContactKinematics kin = make_kinematics(geo, bi, bj, dt);
+      ContactOutput out = mdl.evaluate(kin, b.h[c]);
+      b.F[0][c] = out.force_i.x; b.F[1][c] = out.force_i.y; b.F[2][c] = out.force_i.z;
+      b.Ti[0][c] = out.torque_i.x; b.Ti[1][c] = out.torque_i.y; b.Ti[2][c] = out.torque_i.z;
+      b.Tj[0][c] = out.torque_j.x; b.Tj[1][c] = out.torque_j.y; b.Tj[2][c] = out.torque_j.z;
+      b.diss[0][c] = out.normal.power_dissipated;
+      b.diss[1][c] = out.tangential.power_dissipated;
+      b.diss[2][c] = out.rolling.power_dissipated;
+      b.diss[3][c] = out.twisting.power_dissipated;
+      if constexpr (Measure) {
+        b.stored[0][c] = out.normal.stored_energy;
+        b.stored[1][c] = out.tangential.stored_energy;
+        b.stored[2][c] = out.rolling.stored_energy;
+        b.stored[3][c] = out.twisting.stored_energy;
+        b.slip_t[c] = out.tangential.slipping ? 1.0 : 0.0;
+        b.slip_r[c] = out.rolling.slipping ? 1.0 : 0.0;
+      }
+    }
+  }
+
+  // Passes 3 and 4 for a filled chunk.
   template <bool Measure, bool Direct>
-  [[gnu::flatten]] void pair_block(std::size_t k0, std::size_t k1, Accum& acc) {
+  void flush_chunk(const Model& mdl, Chunk& b, double V, Accum& a) {
+    evaluate_chunk<Measure>(mdl, b, setup.dt);
+    State* __restrict ph = hist.data();
+    Vec3* __restrict pfo = f.data();
+    Vec3* __restrict pto = t.data();
+    for (int c = 0; c < b.n; ++c) {
+      const std::int32_t k = b.k[c], i = b.i[c], j = b.j[c];
+      ph[k] = b.h[c];
+      const Vec3 F{b.F[0][c], b.F[1][c], b.F[2][c]};
+      const Vec3 Ti{b.Ti[0][c], b.Ti[1][c], b.Ti[2][c]};
+      const Vec3 Tj{b.Tj[0][c], b.Tj[1][c], b.Tj[2][c]};
+      for (int q = 0; q < 4; ++q) a.diss[q] += b.diss[q][c];
+      a.ext_power += b.s[c] * V * F.x;  // the LE images move at ±γ̇ L_g
+      if constexpr (Measure) {
+        for (int q = 0; q < 4; ++q) a.stored[q] += b.stored[q][c];
+        const Vec3 d{b.d[0][c], b.d[1][c], b.d[2][c]};
+        a.stress[0] += F.x * d.x; a.stress[1] += F.y * d.y; a.stress[2] += F.z * d.z;
+        a.stress[3] += 0.5 * (F.x * d.y + F.y * d.x);
+        a.stress[4] += 0.5 * (F.x * d.z + F.z * d.x);
+        a.stress[5] += 0.5 * (F.y * d.z + F.z * d.y);
+        a.n_contacts += 1;
+        a.n_sliding += b.slip_t[c];
+        a.n_rolling += b.slip_r[c];
+      }
+      if constexpr (Direct) {
+        pfo[i] += F; pfo[j] -= F;
+        pto[i] += Ti; pto[j] += Tj;
+      } else {
+        pf[k] = F; pti[k] = Ti; ptj[k] = Tj;
+      }
+    }
+    b.n = 0;
+  }
+
+  template <bool Measure, bool Direct>
+  void pair_block(std::size_t k0, std::size_t k1, Accum& acc) {
     const Model mdl = model;
     const double dt = setup.dt;
     const double V = shear_rate * L[G];
-    const bool le = lees();
-    const double Lx = L[0], Ly = L[1], Lg = L[G], iLx = 1.0 / L[0], iLy = 1.0 / L[1], off = lees_offset;
     const std::int32_t* __restrict ppi = pi.data();
     const std::int32_t* __restrict ppj = pj.data();
-    const Vec3* __restrict px = x.data();
     const Vec3* __restrict pv = v.data();
     const Vec3* __restrict pw = w.data();
     const double* __restrict pR = R.data();
@@ -414,70 +532,54 @@ class Engine {
     const double* __restrict pI = I.data();
     State* __restrict ph = hist.data();
     std::uint8_t* __restrict ptouch = touch.data();
-    Vec3* __restrict pfo = f.data();
-    Vec3* __restrict pto = t.data();
-    Vec3* __restrict ppf = pf.data();
-    Vec3* __restrict ppti = pti.data();
-    Vec3* __restrict pptj = ptj.data();
+    Chunk b;  // on the stack: no allocation per step
+    std::int32_t listed[kChunk], released[kChunk];
     Accum a{};
-    for (std::size_t k = k0; k < k1; ++k) {
-      const std::int32_t i = ppi[k], j = ppj[k];
-      const Vec3 xi = px[i];
-      Vec3 d = xi - px[j];
-      double s = 0;
-      if (le) {
-        const double dg = comp(d, G);
-        s = dg > 0.5 * Lg ? 1.0 : (dg < -0.5 * Lg ? -1.0 : 0.0);
-        comp(d, G) -= s * Lg;
-        d.x -= s * off;
+    for (std::size_t w0 = k0; w0 < k1; w0 += kChunk) {
+      const int nw = static_cast<int>(std::min<std::size_t>(kChunk, k1 - w0));
+      separations(w0, nw, b);
+      // pass 2a: compaction, without branches
+      int n = 0, nrel = 0;
+      for (int q = 0; q < nw; ++q) {
+        const bool touching = b.touching[q] != 0.0;
+        listed[n] = q;
+        n += touching ? 1 : 0;
+        released[nrel] = q;
+        nrel += (!touching && ptouch[w0 + q]) ? 1 : 0;
       }
-      d.x -= Lx * std::nearbyint(d.x * iLx);
-      if constexpr (DIM == 3) d.y -= Ly * std::nearbyint(d.y * iLy);
-      const double sum_r = pR[i] + pR[j];
-      if (norm2(d) >= sum_r * sum_r) {
-        if (ptouch[k]) {
-          // Erased at separation. The history still holds spring energy: one last evaluation
-          // at zero overlap (zero normal force, so every slider is at its limit and resets)
-          // moves it into the laws' own dissipation channels, and no force is applied.
-          release(mdl, k, i, j, d, s, V, dt, a);
-          ph[k] = State{};
-          ptouch[k] = 0;
-        }
-        continue;
+      // Erased at separation (rare). The history still holds spring energy: one last evaluation
+      // at zero overlap (zero normal force, so every slider is at its limit and resets) moves it
+      // into the laws' own dissipation channels, and no force is applied.
+      for (int r = 0; r < nrel; ++r) {
+        const int q = released[r];
+        const std::size_t k = w0 + q;
+        const Vec3 d{b.sep[0][q], b.sep[1][q], b.sep[2][q]};
+        release(mdl, k, ppi[k], ppj[k], d, b.image[q], V, dt, a);
+        ph[k] = State{};
+        ptouch[k] = 0;
       }
-      if (!ptouch[k]) ptouch[k] = 1;  // created (zero) at first touch
-      const Body bi{xi, pv[i], pw[i], pR[i], pm[i], pI[i]};
-      Vec3 vj = pv[j];
-      vj.x += s * V;
-      const Body bj{xi - d, vj, pw[j], pR[j], pm[j], pI[j]};
-      const ContactGeometry geo = sphere_sphere_geometry(bi, bj);
-      const ContactKinematics kin = make_kinematics(geo, bi, bj, dt);
-      const ContactOutput out = mdl.evaluate(kin, ph[k]);
-      const Vec3 F = out.force_i;
-      a.diss[0] += out.normal.power_dissipated;
-      a.diss[1] += out.tangential.power_dissipated;
-      a.diss[2] += out.rolling.power_dissipated;
-      a.diss[3] += out.twisting.power_dissipated;
-      a.ext_power += s * V * F.x;  // the LE images move at ±γ̇ L_g
-      if constexpr (Measure) {
-        a.stored[0] += out.normal.stored_energy;
-        a.stored[1] += out.tangential.stored_energy;
-        a.stored[2] += out.rolling.stored_energy;
-        a.stored[3] += out.twisting.stored_energy;
-        a.stress[0] += F.x * d.x; a.stress[1] += F.y * d.y; a.stress[2] += F.z * d.z;
-        a.stress[3] += 0.5 * (F.x * d.y + F.y * d.x);
-        a.stress[4] += 0.5 * (F.x * d.z + F.z * d.x);
-        a.stress[5] += 0.5 * (F.y * d.z + F.z * d.y);
-        a.n_contacts += 1;
-        a.n_sliding += out.tangential.slipping ? 1 : 0;
-        a.n_rolling += out.rolling.slipping ? 1 : 0;
+      // pass 2b: gather the touching pairs' particle data and history (created zero at first touch)
+      for (int c = 0; c < n; ++c) {
+        const int q = listed[c];
+        const std::size_t k = w0 + q;
+        const std::int32_t i = ppi[k], j = ppj[k];
+        ptouch[k] = 1;
+        b.k[c] = static_cast<std::int32_t>(k); b.i[c] = i; b.j[c] = j;
+        const double s = b.image[q];
+        b.s[c] = s;
+        b.d[0][c] = b.sep[0][q]; b.d[1][c] = b.sep[1][q]; b.d[2][c] = b.sep[2][q];
+        const Vec3 vi = pv[i], wi = pw[i], wj = pw[j];
+        Vec3 vj = pv[j];
+        vj.x += s * V;
+        b.vi[0][c] = vi.x; b.vi[1][c] = vi.y; b.vi[2][c] = vi.z;
+        b.vj[0][c] = vj.x; b.vj[1][c] = vj.y; b.vj[2][c] = vj.z;
+        b.wi[0][c] = wi.x; b.wi[1][c] = wi.y; b.wi[2][c] = wi.z;
+        b.wj[0][c] = wj.x; b.wj[1][c] = wj.y; b.wj[2][c] = wj.z;
+        b.Ri[c] = pR[i]; b.Rj[c] = pR[j]; b.mi[c] = pm[i]; b.mj[c] = pm[j]; b.Ii[c] = pI[i]; b.Ij[c] = pI[j];
+        b.h[c] = ph[k];
       }
-      if constexpr (Direct) {
-        pfo[i] += F; pfo[j] -= F;
-        pto[i] += out.torque_i; pto[j] += out.torque_j;
-      } else {
-        ppf[k] = F; ppti[k] = out.torque_i; pptj[k] = out.torque_j;
-      }
+      b.n = n;
+      if (n > 0) flush_chunk<Measure, Direct>(mdl, b, V, a);
     }
     acc = a;
   }

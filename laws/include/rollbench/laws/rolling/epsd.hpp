@@ -26,6 +26,7 @@
 // when k_r changes at fixed M — the known suspect of verification.md A5.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "rollbench/laws/law.hpp"
@@ -72,23 +73,31 @@ struct Epsd {
     const double k_r = fn.k_n > 0.0 ? p.c * fn.k_n * p.mu_r * p.mu_r * k.R_star * k.R_star : 0.0;
     // M_m = μ_r R* |F_n|
     const double M_m = p.mu_r * k.R_star * F;
-    s.M = history_to_current_frame(s.M, k);
+    // worked on in a local and stored once (in-place updates of the history blocked GCC's
+    // vectorisation of the solver's contact loop: "compilation time alias")
+    Vec3 M = history_to_current_frame(s.M, k);
     // M^k += −k_r Δθ_r, Δθ_r = ω_rel,t Δt
-    s.M += (-k_r * k.dt) * k.w_rel_t;
-    const double m2 = norm2(s.M);
+    M += (-k_r * k.dt) * k.w_rel_t;
+    const double m2 = norm2(M);
     // at the limit the spring torque is scaled back to |M| = M_m (a select, not a branch:
     // vectorisable; scale 1 when elastic is exact)
     const bool slip = m2 > M_m * M_m;
-    const double scale = slip ? M_m / std::sqrt(m2) : 1.0;
-    s.M = scale * s.M;
-    const double slip_energy = slip && k_r > 0.0 ? (m2 - M_m * M_m) / (2.0 * k_r) : 0.0;
+    // scale = M_m/|M| at the limit, else 1: written as min(1, M_m/|M|) (the same number on both
+    // sides; 0/0 gives 1), because GCC turns `slip ? a : 1.0` times M into two conditional
+    // stores, which stop the vectorisation of the solver's contact loop
+    const double m_len = std::sqrt(m2);
+    const double scale = std::min(1.0, M_m / m_len);
+    M = scale * M;
+    s.M = M;
+    const double excess = slip ? m2 - M_m * M_m : 0.0;  // no `&&`: it would branch
+    const double slip_energy = k_r > 0.0 ? excess / (2.0 * k_r) : 0.0;
     out.slipping = slip;
     // C_r = η_r 2 sqrt(I_r k_r), times f at full mobilisation
     const double C_r = p.eta_r * 2.0 * std::sqrt(k.I_r * k_r) * (out.slipping ? p.f : 1.0);
     // q_i = M^k − C_r ω_rel,t
-    out.torque_i = s.M - C_r * k.w_rel_t;
+    out.torque_i = M - C_r * k.w_rel_t;
     out.torque_j = -out.torque_i;
-    out.stored_energy = k_r > 0.0 ? norm2(s.M) / (2.0 * k_r) : 0.0;
+    out.stored_energy = k_r > 0.0 ? norm2(M) / (2.0 * k_r) : 0.0;
     out.power_dissipated = C_r * norm2(k.w_rel_t) + (k.dt > 0.0 ? slip_energy / k.dt : 0.0);
     // the spring is capped at M_m; the dashpot adds C_r |ω_rel,t| on top
     out.max_torque = M_m + C_r * norm(k.w_rel_t);
