@@ -395,12 +395,13 @@ class Engine {
   // The hot loop, over windows of kChunk listed pairs, in four passes:
   //  1. separations (vectorised): d = x_i − x_j (periodic and LE image) and whether the pair
   //     touches, for every listed pair of the window, particles read by index (AVX-512 gathers);
-  //  2. compaction and gather (scalar, branch-free: whether a listed pair touches is a coin flip
-  //     for the branch predictor, ~40 % do not): the touching pairs' particle data and history
-  //     copied into per-component arrays; pairs that separated in this step are released;
+  //  2. compaction (scalar, branch-free: whether a listed pair touches is a coin flip for the
+  //     branch predictor, ~40 % do not): the touching pairs' indices, separations and histories
+  //     into the chunk; pairs that separated in this step are released;
   //  3. evaluate (vectorised): the model's law code on every touching pair of the window. The
-  //     loop has no control flow (the hot laws are written with selects, law.hpp) and reads only
-  //     the chunk's arrays: GCC vectorises it, 8 contacts per AVX-512 instruction;
+  //     loop has no control flow (the hot laws are written with selects, law.hpp), reads the
+  //     particles by index (gathers) and the chunk's arrays: GCC vectorises it, 8 contacts per
+  //     AVX-512 instruction;
   //  4. scatter (scalar, pair order): history back, forces and torques to the particles (or to
   //     per-pair slots with threads), ledger and stress sums in pair order.
   // The vector and scalar forms of a loop give identical bits (IEEE +−×÷√, no FMA contraction),
@@ -415,8 +416,7 @@ class Engine {
     // passes 2–4, per touching pair c
     std::int32_t k[kChunk], i[kChunk], j[kChunk];
     double s[kChunk];
-    double d[3][kChunk], vi[3][kChunk], vj[3][kChunk], wi[3][kChunk], wj[3][kChunk];
-    double Ri[kChunk], Rj[kChunk], mi[kChunk], mj[kChunk], Ii[kChunk], Ij[kChunk];
+    double d[3][kChunk];
     State h[kChunk];
     double F[3][kChunk], Ti[3][kChunk], Tj[3][kChunk];
     double diss[4][kChunk], stored[4][kChunk];
@@ -452,14 +452,22 @@ class Engine {
   // flatten: inline the whole contact model (GCC would otherwise keep ContactModel::evaluate
   // out of line — measured with perf: 54 % of the time in the call, libm log per contact).
   template <bool Measure>
-  [[gnu::flatten]] static void evaluate_chunk(const Model& mdl_in, Chunk& __restrict b, double dt) {
+  [[gnu::flatten]] void evaluate_chunk(const Model& mdl_in, Chunk& __restrict b, double dt) const {
     const Model mdl = mdl_in;
     const int n = b.n;
+    const double V = shear_rate * L[G];
+    const Vec3* __restrict pv = v.data();
+    const Vec3* __restrict pw = w.data();
+    const double* __restrict pR = R.data();
+    const double* __restrict pm = m.data();
+    const double* __restrict pI = I.data();
     for (int c = 0; c < n; ++c) {
-      const Body bi{{b.d[0][c], b.d[1][c], b.d[2][c]}, {b.vi[0][c], b.vi[1][c], b.vi[2][c]},
-                    {b.wi[0][c], b.wi[1][c], b.wi[2][c]}, b.Ri[c], b.mi[c], b.Ii[c]};
-      const Body bj{{0.0, 0.0, 0.0}, {b.vj[0][c], b.vj[1][c], b.vj[2][c]},
-                    {b.wj[0][c], b.wj[1][c], b.wj[2][c]}, b.Rj[c], b.mj[c], b.Ij[c]};
+      // member loads by index (AVX-512 gathers)
+      const std::int32_t i = b.i[c], j = b.j[c];
+      const Body bi{{b.d[0][c], b.d[1][c], b.d[2][c]}, {pv[i].x, pv[i].y, pv[i].z}, {pw[i].x, pw[i].y, pw[i].z},
+                    pR[i], pm[i], pI[i]};
+      const Body bj{{0.0, 0.0, 0.0}, {pv[j].x + b.s[c] * V, pv[j].y, pv[j].z}, {pw[j].x, pw[j].y, pw[j].z},
+                    pR[j], pm[j], pI[j]};
       // not const: see law.hpp on const aggregates (they would stay in memory, unvectorised)
       ContactGeometry geo = sphere_sphere_geometry(bi, bj);
       ContactKinematics kin = make_kinematics(geo, bi, bj, dt);
@@ -525,11 +533,6 @@ class Engine {
     const double V = shear_rate * L[G];
     const std::int32_t* __restrict ppi = pi.data();
     const std::int32_t* __restrict ppj = pj.data();
-    const Vec3* __restrict pv = v.data();
-    const Vec3* __restrict pw = w.data();
-    const double* __restrict pR = R.data();
-    const double* __restrict pm = m.data();
-    const double* __restrict pI = I.data();
     State* __restrict ph = hist.data();
     std::uint8_t* __restrict ptouch = touch.data();
     Chunk b;  // on the stack: no allocation per step
@@ -541,6 +544,9 @@ class Engine {
       // pass 2a: compaction, without branches
       int n = 0, nrel = 0;
       for (int q = 0; q < nw; ++q) {
+        // the next window's histories (one cache line per pair): fetched while this one works;
+        // the stream of touching pairs has gaps the hardware prefetcher does not follow
+        __builtin_prefetch(ph + std::min(w0 + kChunk + q, k1 - 1), 1);
         const bool touching = b.touching[q] != 0.0;
         listed[n] = q;
         n += touching ? 1 : 0;
@@ -558,7 +564,7 @@ class Engine {
         ph[k] = State{};
         ptouch[k] = 0;
       }
-      // pass 2b: gather the touching pairs' particle data and history (created zero at first touch)
+      // pass 2b: the touching pairs' indices, separations and histories (created zero at first touch)
       for (int c = 0; c < n; ++c) {
         const int q = listed[c];
         const std::size_t k = w0 + q;
@@ -568,14 +574,6 @@ class Engine {
         const double s = b.image[q];
         b.s[c] = s;
         b.d[0][c] = b.sep[0][q]; b.d[1][c] = b.sep[1][q]; b.d[2][c] = b.sep[2][q];
-        const Vec3 vi = pv[i], wi = pw[i], wj = pw[j];
-        Vec3 vj = pv[j];
-        vj.x += s * V;
-        b.vi[0][c] = vi.x; b.vi[1][c] = vi.y; b.vi[2][c] = vi.z;
-        b.vj[0][c] = vj.x; b.vj[1][c] = vj.y; b.vj[2][c] = vj.z;
-        b.wi[0][c] = wi.x; b.wi[1][c] = wi.y; b.wi[2][c] = wi.z;
-        b.wj[0][c] = wj.x; b.wj[1][c] = wj.y; b.wj[2][c] = wj.z;
-        b.Ri[c] = pR[i]; b.Rj[c] = pR[j]; b.mi[c] = pm[i]; b.mj[c] = pm[j]; b.Ii[c] = pI[i]; b.Ij[c] = pI[j];
         b.h[c] = ph[k];
       }
       b.n = n;
