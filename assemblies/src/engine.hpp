@@ -102,6 +102,11 @@ class Engine {
   std::vector<std::int32_t> inc_start, inc;  // incidence CSR: 2k (as i) or 2k+1 (as j), ascending k
   std::vector<State> wall_hist[2];
   std::vector<std::uint8_t> wall_touch[2];
+  // walls: particles within R + skin of a wall at the last rebuild (the only ones that can touch
+  // one before the next; see needs_rebuild), and the walls' positions along g then
+  std::vector<std::uint8_t> wall_near;
+  std::vector<std::int32_t> wall_near_list;  // the same, ascending
+  double wall_g_build[2]{};
   double r_cut = 0;  // 2 R_max + skin
   std::int64_t rebuilds = 0;
   // per-pair force slots (threads > 1)
@@ -349,6 +354,18 @@ class Engine {
       }
     }
     if (nt > 1) { pf.resize(P); pti.resize(P); ptj.resize(P); }
+    if (!lees()) {
+      wall_near.assign(N, 0);
+      wall_near_list.clear();
+      wall_g_build[0] = lo[G];
+      wall_g_build[1] = lo[G] + L[G];
+      for (std::size_t p = 0; p < N; ++p) {
+        const double g = comp(x[p], G), reach = R[p] + skin;
+        const bool near = g - wall_g_build[0] < reach || wall_g_build[1] - g < reach || wall_touch[0][p] || wall_touch[1][p];
+        wall_near[p] = near ? 1 : 0;
+        if (near) wall_near_list.push_back(static_cast<std::int32_t>(p));
+      }
+    }
     x0 = x;
     strain_since_build = 0;
     stretch_since_build = 0;
@@ -547,11 +564,13 @@ class Engine {
         // the next window's histories (one cache line per pair): fetched while this one works;
         // the stream of touching pairs has gaps the hardware prefetcher does not follow
         __builtin_prefetch(ph + std::min(w0 + kChunk + q, k1 - 1), 1);
-        const bool touching = b.touching[q] != 0.0;
+        // integer 0/1 arithmetic, not `&&` (GCC compiles that to a branch)
+        const int touching = b.touching[q] != 0.0 ? 1 : 0;
+        const int was_touching = ptouch[w0 + q];
         listed[n] = q;
-        n += touching ? 1 : 0;
+        n += touching;
         released[nrel] = q;
-        nrel += (!touching && ptouch[w0 + q]) ? 1 : 0;
+        nrel += (1 - touching) & was_touching;
       }
       // Erased at separation (rare). The history still holds spring energy: one last evaluation
       // at zero overlap (zero normal force, so every slider is at its limit and resets) moves it
@@ -650,8 +669,9 @@ class Engine {
       std::fill(t.begin(), t.end(), Vec3{});
       for (std::size_t b = 0; b < nbp; ++b) pair_block<Measure, true>(b * kBlock, std::min(P, (b + 1) * kBlock), pair_acc[b]);
       if (!lees())
-        for (std::size_t b = 0; b < nbn; ++b)
-          for (std::size_t p = b * kBlock; p < std::min(N, (b + 1) * kBlock); ++p) wall_contacts<Measure>(p, part_acc[b]);
+        // only the particles near a wall (ascending, each into its block's sums: the same
+        // additions as the threaded path below)
+        for (const std::int32_t p : wall_near_list) wall_contacts<Measure>(p, part_acc[p / kBlock]);
     } else {
 #pragma omp parallel num_threads(nt)
       {
@@ -669,7 +689,7 @@ class Engine {
               else { fp += pf[k]; tp += pti[k]; }
             }
             f[p] = fp; t[p] = tp;
-            if (!lees()) wall_contacts<Measure>(p, part_acc[b]);
+            if (!lees() && wall_near[p]) wall_contacts<Measure>(p, part_acc[b]);
           }
         }
       }
@@ -798,7 +818,14 @@ class Engine {
 
   bool needs_rebuild(double max_u2, double dstrain) const {
     const double aff = (std::abs(strain_since_build + dstrain) + stretch_since_build) * r_cut;
-    return 2.0 * std::sqrt(max_u2) + aff >= 0.95 * setup.skin;
+    bool rb = 2.0 * std::sqrt(max_u2) + aff >= 0.95 * setup.skin;
+    if (!lees()) {
+      // a particle not near a wall at the rebuild was ≥ R + skin from it: it can touch only after
+      // it and the wall have closed the skin between them (the wall moves with the servo)
+      const double shift = std::max(std::abs(lo[G] - wall_g_build[0]), std::abs(lo[G] + L[G] - wall_g_build[1]));
+      rb = rb || std::sqrt(max_u2) + shift >= 0.95 * setup.skin;
+    }
+    return rb;
   }
 
   // One step: kick + drift, boundary motion, rebuild if needed, forces. Before the first step

@@ -78,7 +78,7 @@ void write_checkpoint(const Engine<DIM, Model>& e, const RunState& rs, const std
   {
     std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
     if (!o) throw std::runtime_error("cannot write checkpoint '" + tmp + "'");
-    o.write("RBCKPT01", 8);
+    o.write("RBCKPT02", 8);
     put_str(o, key);
     put(o, e.step_count); put(o, e.time); put(o, e.strain); put(o, e.lees_offset); put(o, e.shear_rate);
     put(o, e.wall_vx); put(o, e.wall_vg_top); put(o, e.lo); put(o, e.L);
@@ -89,6 +89,7 @@ void write_checkpoint(const Engine<DIM, Model>& e, const RunState& rs, const std
     put_vec(o, e.id); put_vec(o, e.x0);
     put_vec(o, e.pi); put_vec(o, e.pj); put_vec(o, e.hist); put_vec(o, e.touch); put_vec(o, e.inc_start); put_vec(o, e.inc);
     for (int w = 0; w < 2; ++w) { put_vec(o, e.wall_hist[w]); put_vec(o, e.wall_touch[w]); }
+    put_vec(o, e.wall_near); put_vec(o, e.wall_near_list); put(o, e.wall_g_build);
     put(o, rs.E0); put(o, rs.V0); put(o, rs.contact_sum); put(o, rs.contact_samples);
     put_vec(o, rs.rows);
     o.write("END", 3);
@@ -103,7 +104,10 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
   if (!in) return false;
   char magic[8];
   in.read(magic, 8);
-  if (!in || std::string(magic, 8) != "RBCKPT01") throw InputError("'" + path + "' is not a rollbench checkpoint");
+  if (!in || std::string(magic, 6) != "RBCKPT") throw InputError("'" + path + "' is not a rollbench checkpoint");
+  if (std::string(magic, 8) != "RBCKPT02")
+    throw InputError("checkpoint '" + path + "' has format " + std::string(magic + 6, 2) +
+                     "; this rollbench reads format 02 only: delete the file to run the case from its start");
   const std::string k = get_str(in);
   if (k != key)
     throw InputError("checkpoint '" + path + "' belongs to another case (" + k + "), not to this one (" + key + ")");
@@ -116,6 +120,7 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
   get_vec(in, e.id); get_vec(in, e.x0);
   get_vec(in, e.pi); get_vec(in, e.pj); get_vec(in, e.hist); get_vec(in, e.touch); get_vec(in, e.inc_start); get_vec(in, e.inc);
   for (int w = 0; w < 2; ++w) { get_vec(in, e.wall_hist[w]); get_vec(in, e.wall_touch[w]); }
+  get_vec(in, e.wall_near); get_vec(in, e.wall_near_list); get(in, e.wall_g_build);
   get(in, rs.E0); get(in, rs.V0); get(in, rs.contact_sum); get(in, rs.contact_samples);
   get_vec(in, rs.rows);
   char end[3];
