@@ -110,7 +110,9 @@ class Engine {
   double r_cut = 0;  // 2 R_max + skin
   std::int64_t rebuilds = 0;
   // per-pair force slots (threads > 1)
-  std::vector<Vec3> pf, pti, ptj;
+  // (one record per pair: a particle's gather touches one place per incident pair, not three)
+  struct PairSlot { Vec3 F, Ti, Tj; };
+  std::vector<PairSlot> slot;
 
   // --- ledger (cumulative since the run's start), J
   double diss_total[4]{};
@@ -353,7 +355,7 @@ class Engine {
         inc[pos[pj[k]]++] = static_cast<std::int32_t>(2 * k + 1);
       }
     }
-    if (nt > 1) { pf.resize(P); pti.resize(P); ptj.resize(P); }
+    if (nt > 1) slot.resize(P);
     if (!lees()) {
       wall_near.assign(N, 0);
       wall_near_list.clear();
@@ -434,7 +436,10 @@ class Engine {
     std::int32_t k[kChunk], i[kChunk], j[kChunk];
     double s[kChunk];
     double d[3][kChunk];
-    State h[kChunk];
+    // one cache line per history: the vectoriser handles strided access by powers of two only
+    // (a 40-byte State, e.g. slider alone, would leave the loop scalar)
+    struct alignas(64) Slot { State s; };
+    Slot h[kChunk];
     double F[3][kChunk], Ti[3][kChunk], Tj[3][kChunk];
     double diss[4][kChunk], stored[4][kChunk];
     double slip_t[kChunk], slip_r[kChunk];
@@ -488,7 +493,7 @@ class Engine {
       // not const: see law.hpp on const aggregates (they would stay in memory, unvectorised)
       ContactGeometry geo = sphere_sphere_geometry(bi, bj);
       ContactKinematics kin = make_kinematics(geo, bi, bj, dt);
-      ContactOutput out = mdl.evaluate(kin, b.h[c]);
+      ContactOutput out = mdl.evaluate(kin, b.h[c].s);
       b.F[0][c] = out.force_i.x; b.F[1][c] = out.force_i.y; b.F[2][c] = out.force_i.z;
       b.Ti[0][c] = out.torque_i.x; b.Ti[1][c] = out.torque_i.y; b.Ti[2][c] = out.torque_i.z;
       b.Tj[0][c] = out.torque_j.x; b.Tj[1][c] = out.torque_j.y; b.Tj[2][c] = out.torque_j.z;
@@ -516,7 +521,7 @@ class Engine {
     Vec3* __restrict pto = t.data();
     for (int c = 0; c < b.n; ++c) {
       const std::int32_t k = b.k[c], i = b.i[c], j = b.j[c];
-      ph[k] = b.h[c];
+      ph[k] = b.h[c].s;
       const Vec3 F{b.F[0][c], b.F[1][c], b.F[2][c]};
       const Vec3 Ti{b.Ti[0][c], b.Ti[1][c], b.Ti[2][c]};
       const Vec3 Tj{b.Tj[0][c], b.Tj[1][c], b.Tj[2][c]};
@@ -537,7 +542,7 @@ class Engine {
         pfo[i] += F; pfo[j] -= F;
         pto[i] += Ti; pto[j] += Tj;
       } else {
-        pf[k] = F; pti[k] = Ti; ptj[k] = Tj;
+        slot[k] = PairSlot{F, Ti, Tj};
       }
     }
     b.n = 0;
@@ -593,7 +598,7 @@ class Engine {
         const double s = b.image[q];
         b.s[c] = s;
         b.d[0][c] = b.sep[0][q]; b.d[1][c] = b.sep[1][q]; b.d[2][c] = b.sep[2][q];
-        b.h[c] = ph[k];
+        b.h[c].s = ph[k];
       }
       b.n = n;
       if (n > 0) flush_chunk<Measure, Direct>(mdl, b, V, a);
@@ -682,11 +687,16 @@ class Engine {
           for (std::size_t p = b * kBlock; p < std::min(N, (b + 1) * kBlock); ++p) {
             // the same additions, in the same (ascending pair) order as the direct scatter
             Vec3 fp{}, tp{};
+            // Branch-free (~40 % of listed pairs do not touch: a coin flip for the predictor): a
+            // pair out of touch adds ±0 × its stale, finite slot = +0, which leaves the sum's bits
+            // unchanged (it starts at +0 and never becomes −0); ×1 and −F are exact.
             for (std::int32_t e = inc_start[p]; e < inc_start[p + 1]; ++e) {
               const std::int32_t k = inc[e] >> 1;
-              if (!touch[k]) continue;
-              if (inc[e] & 1) { fp -= pf[k]; tp += ptj[k]; }
-              else { fp += pf[k]; tp += pti[k]; }
+              const bool as_j = (inc[e] & 1) != 0;
+              const PairSlot& sl = slot[k];
+              const double on = touch[k] ? 1.0 : 0.0;
+              fp += (as_j ? -on : on) * sl.F;
+              tp += on * (as_j ? sl.Tj : sl.Ti);
             }
             f[p] = fp; t[p] = tp;
             if (!lees() && wall_near[p]) wall_contacts<Measure>(p, part_acc[b]);

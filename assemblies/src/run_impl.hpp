@@ -126,7 +126,7 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
   char end[3];
   in.read(end, 3);
   if (!in || std::string(end, 3) != "END") throw InputError("checkpoint '" + path + "' is truncated");
-  if (e.setup.threads > 1) { e.pf.resize(e.pi.size()); e.pti.resize(e.pi.size()); e.ptj.resize(e.pi.size()); }
+  if (e.setup.threads > 1) e.slot.resize(e.pi.size());
   return true;
 }
 
