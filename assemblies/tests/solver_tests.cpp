@@ -406,6 +406,76 @@ TEST(AssembliesLeesEdwards, ImageForceEqualsInteriorForce) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The engine's windowed, vectorised contact loop (separations, compaction, the law code over
+// chunks, scatter) against a plain loop over the pair list that evaluates each touching pair
+// with the same law code and scatters it in pair order. Expected: identical bits for forces,
+// torques and histories — the same IEEE operations in the same order (no FMA contraction), so
+// any difference means the chunking, a lane, an epilogue or the scatter changed a result. This
+// file is compiled with the solver library's flags, so the engine's loop is vectorised here too.
+// Sheared 3D Lees–Edwards assembly (LE images with s = ±1 included), 400 particles, several
+// windows of 128 pairs and part-filled chunks, 60 steps with rolling and sliding history.
+TEST(AssembliesContactLoop, WindowedVectorLoopEqualsPlainPairLoop) {
+  using M = ContactModel<LinearSpringDashpot, TangentialSpringDashpotSlider, Epsd, NoTwisting>;
+  const M model{LinearSpringDashpot({1e3, 0.5}), TangentialSpringDashpotSlider({500.0, 0.0, 0.4, 0.4, 0.0}),
+                Epsd({0.2, 2.25, 0.0, 0.0, 0.0}), NoTwisting{}};
+  const Sample& s0 = sample_3d();
+  rollbench::assemblies::detail::Engine<3, M> e;
+  e.model = model;
+  e.setup = {3, Boundary::lees_edwards, 2e-6, 0.1 * s0.mean_diameter(), 1};
+  e.load(s0);
+  e.shear_rate = 20.0;
+  e.start();
+  std::size_t compared = 0, touching_seen = 0;
+  for (int step = 0; step < 60; ++step) {
+    // the state the step's force computation starts from
+    bool bad = false;
+    e.kick_drift(1.0, true, e.shear_rate * e.setup.dt, bad);
+    ASSERT_FALSE(bad);
+    e.lees_offset += e.shear_rate * e.L[2] * e.setup.dt;
+    e.lees_offset -= e.L[0] * std::floor(e.lees_offset / e.L[0]);
+    if (step % 20 == 0) e.rebuild();
+    auto hist = e.hist;
+    auto touch = e.touch;
+    // plain reference loop
+    std::vector<Vec3> f(e.n()), t(e.n());
+    const double V = e.shear_rate * e.L[2], Lx = e.L[0], Ly = e.L[1], Lg = e.L[2];
+    const double iLx = 1.0 / Lx, iLy = 1.0 / Ly;
+    for (std::size_t k = 0; k < e.pi.size(); ++k) {
+      const std::int32_t i = e.pi[k], j = e.pj[k];
+      double d[3] = {e.x[i].x - e.x[j].x, e.x[i].y - e.x[j].y, e.x[i].z - e.x[j].z};
+      const double sh = d[2] > 0.5 * Lg ? 1.0 : (d[2] < -0.5 * Lg ? -1.0 : 0.0);
+      d[2] -= sh * Lg;
+      d[0] -= sh * e.lees_offset;
+      d[0] -= Lx * std::nearbyint(d[0] * iLx);
+      d[1] -= Ly * std::nearbyint(d[1] * iLy);
+      const double sr = e.R[i] + e.R[j];
+      if (!(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < sr * sr)) {
+        if (touch[k]) { hist[k] = M::State{}; touch[k] = 0; }
+        continue;
+      }
+      touch[k] = 1;
+      ++touching_seen;
+      const Body bi{{d[0], d[1], d[2]}, e.v[i], e.w[i], e.R[i], e.m[i], e.I[i]};
+      const Body bj{{0.0, 0.0, 0.0}, {e.v[j].x + sh * V, e.v[j].y, e.v[j].z}, e.w[j], e.R[j], e.m[j], e.I[j]};
+      ContactGeometry geo = sphere_sphere_geometry(bi, bj);
+      ContactKinematics kin = make_kinematics(geo, bi, bj, e.setup.dt);
+      ContactOutput out = model.evaluate(kin, hist[k]);
+      f[i] += out.force_i; f[j] -= out.force_i;
+      t[i] += out.torque_i; t[j] += out.torque_j;
+    }
+    e.template compute_forces<false>();
+    ASSERT_EQ(std::memcmp(e.f.data(), f.data(), f.size() * sizeof(Vec3)), 0) << "forces differ at step " << step;
+    ASSERT_EQ(std::memcmp(e.t.data(), t.data(), t.size() * sizeof(Vec3)), 0) << "torques differ at step " << step;
+    ASSERT_EQ(e.touch, touch) << "touch flags differ at step " << step;
+    for (std::size_t k = 0; k < hist.size(); ++k)
+      ASSERT_EQ(std::memcmp(&e.hist[k], &hist[k], sizeof(M::State)), 0) << "history of pair " << k << " differs at step " << step;
+    compared += e.pi.size();
+  }
+  std::printf("[contact loop] %zu listed pairs compared over 60 steps, %zu touching evaluations\n", compared, touching_seen);
+  EXPECT_GT(touching_seen, 60u * 200u);  // the assembly is dense: the comparison is not vacuous
+}
+
+// ---------------------------------------------------------------------------------------------
 // 1 and 2 threads give bit-identical outputs (deterministic reductions).
 TEST(AssembliesDeterminism, OneAndTwoThreadsIdentical) {
   struct Case { const Sample* s; Boundary b; const char* rolling; };
