@@ -14,16 +14,23 @@ target_link_libraries(rollbench_assemblies PUBLIC rollbench::laws OpenMP::OpenMP
 # -fno-tree-loop-distribute-patterns: a law output that is constant zero (e.g. no twisting)
 # would otherwise be split off the contact loop as a memset, which stops its vectorisation.
 option(ROLLBENCH_NATIVE "compile the assembly solver for this machine's CPU (-march=native)" ON)
-target_compile_options(rollbench_assemblies PRIVATE -O3 -fno-math-errno -fno-trapping-math -ffp-contract=off
-  -fno-tree-loop-distribute-patterns)
 if(ROLLBENCH_NATIVE)
-  target_compile_options(rollbench_assemblies PRIVATE -march=native)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-mprefer-vector-width=512 ROLLBENCH_HAS_VECTOR_WIDTH_FLAG)
-  if(ROLLBENCH_HAS_VECTOR_WIDTH_FLAG)
-    target_compile_options(rollbench_assemblies PRIVATE -mprefer-vector-width=512)
-  endif()
 endif()
+# The solver's code generation, for every target that compiles its contact loop (the library,
+# its tests, the benchmarks).
+function(rollbench_solver_codegen target)
+  target_compile_options(${target} PRIVATE -O3 -fno-math-errno -fno-trapping-math -ffp-contract=off
+    -fno-tree-loop-distribute-patterns)
+  if(ROLLBENCH_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
+    if(ROLLBENCH_HAS_VECTOR_WIDTH_FLAG)
+      target_compile_options(${target} PRIVATE -mprefer-vector-width=512)
+    endif()
+  endif()
+endfunction()
+rollbench_solver_codegen(rollbench_assemblies)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

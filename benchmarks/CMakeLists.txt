@@ -8,15 +8,7 @@ target_link_libraries(rollbench_benchmarks PRIVATE rollbench::laws rollbench_war
   OpenMP::OpenMP_CXX)
 # The same code generation as the assembly solver (assemblies/CMakeLists.txt), so that the
 # per-law figures are those of the laws as the solver runs them.
-target_compile_options(rollbench_benchmarks PRIVATE -O3 -fno-math-errno -fno-trapping-math -ffp-contract=off)
-if(ROLLBENCH_NATIVE)
-  target_compile_options(rollbench_benchmarks PRIVATE -march=native)
-  include(CheckCXXCompilerFlag)
-  check_cxx_compiler_flag(-mprefer-vector-width=512 ROLLBENCH_HAS_VECTOR_WIDTH_FLAG)
-  if(ROLLBENCH_HAS_VECTOR_WIDTH_FLAG)
-    target_compile_options(rollbench_benchmarks PRIVATE -mprefer-vector-width=512)
-  endif()
-endif()
+rollbench_solver_codegen(rollbench_benchmarks)
 get_target_property(_rb_assemblies_type rollbench_assemblies TYPE)
 if(NOT _rb_assemblies_type STREQUAL "INTERFACE_LIBRARY" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_assembly.cpp)
   target_sources(rollbench_benchmarks PRIVATE bench_assembly.cpp)
