@@ -79,12 +79,11 @@ struct Epsd {
     // M^k += −k_r Δθ_r, Δθ_r = ω_rel,t Δt
     M += (-k_r * k.dt) * k.w_rel_t;
     const double m2 = norm2(M);
-    // at the limit the spring torque is scaled back to |M| = M_m (a select, not a branch:
-    // vectorisable; scale 1 when elastic is exact)
     const bool slip = m2 > M_m * M_m;
-    // scale = M_m/|M| at the limit, else 1: written as min(1, M_m/|M|) (the same number on both
-    // sides; 0/0 gives 1), because GCC turns `slip ? a : 1.0` times M into two conditional
-    // stores, which stop the vectorisation of the solver's contact loop
+    // At the limit the spring torque is scaled back to |M| = M_m: scale = M_m/|M| there, else 1,
+    // written as min(1, M_m/|M|) (the same number on both sides; 0/0 gives 1) because GCC turns
+    // `slip ? a : 1.0` times M into two conditional stores, which stop the vectorisation of the
+    // solver's contact loop
     const double m_len = std::sqrt(m2);
     const double scale = std::min(1.0, M_m / m_len);
     M = scale * M;
