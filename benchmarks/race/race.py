@@ -277,6 +277,19 @@ def lammps_integrator(spec: CaseSpec) -> str:
     return "fix nve all nve/sphere disc\nfix e2d all enforce2d\n"
 
 
+def run_lammps_deck(deck: str, work: Path, name: str, product: Path, what: str) -> float:
+    """Write `deck` as work/name.in, run LAMMPS on it (log work/name.log) and check that it wrote
+    `product`. Returns the wall time in seconds."""
+    deck_path = work / f"{name}.in"
+    deck_path.write_text(deck)
+    t0 = time.time()
+    out = subprocess.run(["lmp", "-in", str(deck_path), "-log", str(work / f"{name}.log")],
+                         cwd=work, env=ENV, capture_output=True, text=True)
+    if out.returncode != 0 or not product.exists():
+        raise RuntimeError(f"LAMMPS {what} failed (see {work}/{name}.log):\n{out.stdout[-2000:]}")
+    return time.time() - t0
+
+
 def prepare(spec: CaseSpec, work: Path, log=print) -> Path:
     """The packing of `spec` as a LAMMPS data file, built once and cached by its key."""
     work.mkdir(parents=True, exist_ok=True)
@@ -315,15 +328,9 @@ set group all omega {spin_axis}
 write_data {raw}
 """
     if not raw.exists():
-        deck_path = work / f"prepare_{spec.dim}d.in"
-        deck_path.write_text(deck)
         log(f"race: preparing the {spec.dim}D packing with LAMMPS (once; cached as {final.name}) ...")
-        t0 = time.time()
-        out = subprocess.run(["lmp", "-in", str(deck_path), "-log", str(work / f"prepare_{spec.dim}d.log")],
-                             cwd=work, env=ENV, capture_output=True, text=True)
-        if out.returncode != 0 or not raw.exists():
-            raise RuntimeError(f"LAMMPS preparation failed (see {work}/prepare_{spec.dim}d.log):\n{out.stdout[-2000:]}")
-        log(f"race: packing compressed in {time.time()-t0:.0f} s")
+        seconds = run_lammps_deck(deck, work, f"prepare_{spec.dim}d", raw, "preparation")
+        log(f"race: packing compressed in {seconds:.0f} s")
     src = raw
     if spec.expand != 1.0:
         src = work / f"expanded_{spec.dim}d_{spec.key()}.lmp.data"
@@ -349,15 +356,9 @@ velocity all ramp vx {-V/2:.10g} {V/2:.10g} {shear_axis} {lo_g:.10g} {hi_g:.10g}
 set group all omega {spin_axis}
 write_data {src}
 """
-        deck_path = work / f"expand_{spec.dim}d.in"
-        deck_path.write_text(deck2)
         log(f"race: scaling the cell by {S} and relaxing ...")
-        t0 = time.time()
-        out = subprocess.run(["lmp", "-in", str(deck_path), "-log", str(work / f"expand_{spec.dim}d.log")],
-                             cwd=work, env=ENV, capture_output=True, text=True)
-        if out.returncode != 0 or not src.exists():
-            raise RuntimeError(f"LAMMPS relaxation failed (see {work}/expand_{spec.dim}d.log):\n{out.stdout[-2000:]}")
-        log(f"race: relaxed in {time.time()-t0:.0f} s")
+        seconds = run_lammps_deck(deck2, work, f"expand_{spec.dim}d", src, "relaxation")
+        log(f"race: relaxed in {seconds:.0f} s")
     canonical_data(src, final, spec)
     worst, rmin = largest_overlap(final, spec.dim)
     log(f"race: largest overlap {worst:.3g} m = {worst/rmin*100:.2f} % of R_min (the solver accepts <= 5 %)")
