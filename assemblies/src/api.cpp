@@ -91,6 +91,10 @@ void CaseConfig::validate() const {
   if (dt < 0 || !std::isfinite(dt)) bad(w, "dt", dt, "allowed: [0, inf) s (0: dt_factor t_c)");
   if (!(skin > 0 && skin <= 2)) bad(w, "skin", skin, "allowed: (0, 2] mean diameters");
   if (servo_time < 0) bad(w, "servo_time", servo_time, "allowed: [0, inf) s (0: default)");
+  if (!(hold_time >= 0) || !std::isfinite(hold_time)) bad(w, "hold_time", hold_time, "allowed: [0, inf) s (0: no hold)");
+  if (hold_outputs < 1 || hold_outputs > 1000000) bad(w, "hold_outputs", hold_outputs, "allowed: [1, 1e6]");
+  if (!(servo_integral >= 0) || !std::isfinite(servo_integral))
+    bad(w, "servo_integral", servo_integral, "allowed: [0, inf) in units of servo_time (0: proportional only)");
   if (threads < 1) bad(w, "threads", threads, "allowed: >= 1");
   if (snapshot_interval < 0) bad(w, "snapshot_interval", snapshot_interval, "allowed: [0, inf)");
   if (snapshot_interval > 0 && snapshot_path.empty())

@@ -84,28 +84,53 @@ TimeStepInfo time_step_for_sample(const Model& model, const Sample& s, double pr
   return time_step_for(model, s.dim, rmin, rsum / n, rhomin, rhosum / n, pressure, dt_factor);
 }
 
-// Servo (documented in assemblies/README.md): first-order control of the strain rate of axis a,
-//   ε̇_a = (σ_aa − σ_0)/(M τ_s),
-// with M = k_n/d̄^(dim−2) an upper estimate of the packing's modulus (N/m² in 3D, N/m in 2D) and
-// τ_s the servo time. Default τ_s = 10 sqrt(m̄/k_n) (≈ 3 t_c) where the box is deformed
-// affinely (Lees–Edwards height, isotropic preparation: every contact feels the change at once),
-// and max(10, H/d̄) sqrt(m̄/k_n) for the top wall (its push needs H/d̄ sqrt(m̄/k_n) to cross
-// the sample). Applied every 10 steps with the stress measured at that step.
+// Servo (documented in assemblies/README.md). Control of the strain rate of axis a from the
+// error e = σ_aa − σ_0:
+//   ε̇_a = [e + (1/T_i) ∫ e dt] / (M τ_s)          (proportional–integral; T_i = 0: proportional)
+// with M = k_n/d̄^(dim−2) an estimate of the packing's affine modulus (N/m² in 3D, N/m in 2D;
+// the affine modulus of a disk packing is ≈ (3/4)(Zφ/π) k_n ≈ 0.8 k_n) and τ_s the servo time.
+// Why the integral: a sheared dense sample dilates at ε̇ = ψ γ̇ (ψ up to ≈ 0.3), and a
+// proportional servo supplies that rate only from a standing error e/σ_0 = κ τ_s ψ γ̇ (κ = k_n/P):
+// 3.5 at I = 0.04 and 0.17 at I = 0.002 in the quick sweep (issue 9). On the affine plant
+// σ = σ_d(t) − M ε the loop obeys ë + ė/τ_s + e/(τ_s T_i) = σ̈_d: no standing error for a
+// constant dilatancy rate, and critical damping at T_i = 4 τ_s (the default); an error
+// e ≈ σ̈_d τ_s T_i remains while the dilatancy rate changes (through the peak). The largest
+// compaction rate the servo can ask for is σ_0/(M τ_s) = 1/(κ τ_s): it must exceed the
+// dilatancy rate ψ γ̇, i.e. τ_s < t_k/(ψ I sqrt κ) (t_k = sqrt(m̄/k_n), κ = k_n/P). Measured on
+// dense 256-disk samples (luding_spring, κ = 1e3, narrow and wide PSD): with τ_s = 2 t_k the
+// block means of σ_gg/σ_0 stay within 0.3–1.2 % (steady) and 0.4–2.1 % (through the peak) up
+// to I = 0.01, and leave the ±2 %/±5 % bands at I = 0.02 (peak 6.6 %) and 0.04; τ_s = 5 t_k
+// failed the steady band at I = 0.005 (3.7 %), τ_s = 10 t_k (the earlier, proportional-only
+// default) gave P/P_0 up to 5 at I = 0.04. Default τ_s = 2 t_k where the box is deformed
+// affinely (Lees–Edwards height), and max(10, H/d̄) t_k for the top wall (its push needs
+// H/d̄ t_k to cross the sample). Applied every 10 steps (≈ 0.5 t_k) with the stress measured
+// at that step; the integral is part of the checkpoint. Preparation (prep.cpp) keeps its
+// proportional servo with τ_s = 10 t_k and a rate cap: it only has to end at σ_0.
 struct Servo {
-  double modulus = 0;  // M
-  double tau = 0;      // τ_s, s
-  double target = 0;   // σ_0
+  double modulus = 0;   // M
+  double tau = 0;       // τ_s, s
+  double t_int = 0;     // T_i, s (0: proportional only)
+  double target = 0;    // σ_0
+  double integral = 0;  // (1/T_i) ∫ e dt, same unit as σ
   double rate(double sigma) const { return (sigma - target) / (modulus * tau); }
+  // PI rate after an interval dt with the stress sigma measured at its end
+  double rate_pi(double sigma, double dt) {
+    const double e = sigma - target;
+    if (t_int > 0) integral += e * dt / t_int;
+    return (e + integral) / (modulus * tau);
+  }
 };
 
 // Stress tensor (compressive positive): Love–Weber contact part from the last measured step
 // plus the kinetic part about the imposed flow, divided by the particle-region volume.
+// out[0..5]: symmetric part (xx, yy, zz, xy, xz, yz); out[6..8]: antisymmetric part (xy, xz,
+// yz; engine.hpp Accum), so that σ_ab = out[sym] + out[anti] and σ_ba = out[sym] − out[anti].
 template <int DIM, class Model>
-void stress_tensor(const Engine<DIM, Model>& e, double out[6]) {
+void stress_tensor(const Engine<DIM, Model>& e, double out[9]) {
   double ks[6];
   e.kinetic_stress(ks);
   const double V = e.volume();
-  for (int c = 0; c < 6; ++c) out[c] = (e.last.stress[c] + ks[c]) / V;
+  for (int c = 0; c < 9; ++c) out[c] = (e.last.stress[c] + (c < 6 ? ks[c] : 0.0)) / V;
 }
 
 inline int stress_index(int a) { return a; }  // diagonal a ∈ {0,1,2} → σ_aa slot

@@ -43,13 +43,17 @@ struct Accum {
   double diss[4]{};    // normal, tangential, rolling, twisting: power, W
   double stored[4]{};  // J (measure steps only)
   double ext_power = 0;  // boundary power on the assembly, W
-  double stress[6]{};  // Σ F ⊗ d (symmetrised), N·m (measure steps only)
+  // Σ F ⊗ d, N·m (measure steps only): [0..5] the symmetric part xx, yy, zz, xy, xz, yz;
+  // [6..8] the antisymmetric part ½(F_x d_y − F_y d_x), ½(F_x d_z − F_z d_x), ½(F_y d_z − F_z d_y),
+  // non-zero when the contact laws put a net torque on the particles (M1, M2; contact_point_spring
+  // for unequal radii): then Σ F_x d_y = [3] + [6] and Σ F_y d_x = [3] − [6].
+  double stress[9]{};
   double wall_force[2][3]{};  // force of the particles on the bottom/top wall, N
   double n_contacts = 0, n_sliding = 0, n_rolling = 0, n_wall_contacts = 0;
   void add(const Accum& o) {
     for (int c = 0; c < 4; ++c) { diss[c] += o.diss[c]; stored[c] += o.stored[c]; }
     ext_power += o.ext_power;
-    for (int c = 0; c < 6; ++c) stress[c] += o.stress[c];
+    for (int c = 0; c < 9; ++c) stress[c] += o.stress[c];
     for (int w = 0; w < 2; ++w)
       for (int c = 0; c < 3; ++c) wall_force[w][c] += o.wall_force[w][c];
     n_contacts += o.n_contacts; n_sliding += o.n_sliding; n_rolling += o.n_rolling;
@@ -534,6 +538,9 @@ class Engine {
         a.stress[3] += 0.5 * (F.x * d.y + F.y * d.x);
         a.stress[4] += 0.5 * (F.x * d.z + F.z * d.x);
         a.stress[5] += 0.5 * (F.y * d.z + F.z * d.y);
+        a.stress[6] += 0.5 * (F.x * d.y - F.y * d.x);
+        a.stress[7] += 0.5 * (F.x * d.z - F.z * d.x);
+        a.stress[8] += 0.5 * (F.y * d.z - F.z * d.y);
         a.n_contacts += 1;
         a.n_sliding += b.slip_t[c];
         a.n_rolling += b.slip_r[c];
@@ -653,6 +660,9 @@ class Engine {
         acc.stress[3] += 0.5 * (F.x * d.y + F.y * d.x);
         acc.stress[4] += 0.5 * (F.x * d.z + F.z * d.x);
         acc.stress[5] += 0.5 * (F.y * d.z + F.z * d.y);
+        acc.stress[6] += 0.5 * (F.x * d.y - F.y * d.x);
+        acc.stress[7] += 0.5 * (F.x * d.z - F.z * d.x);
+        acc.stress[8] += 0.5 * (F.y * d.z - F.z * d.y);
         acc.n_wall_contacts += 1;
         acc.n_sliding += out.tangential.slipping ? 1 : 0;
         acc.n_rolling += out.rolling.slipping ? 1 : 0;

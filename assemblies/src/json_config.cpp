@@ -85,7 +85,7 @@ PrepConfig prep_config_from_json(const json& j) {
 
 CaseConfig case_config_from_json(const json& j) {
   check_keys(j, "case", {"boundary", "control", "shear_rate", "inertial_number", "pressure", "strain_end",
-                         "output_interval", "model", "dt_factor", "dt", "skin", "servo_time", "threads", "seed",
+                         "output_interval", "model", "dt_factor", "dt", "skin", "servo_time", "servo_integral", "hold_time", "hold_outputs", "threads", "seed",
                          "snapshot_interval", "snapshot_path", "checkpoint_interval", "checkpoint_path",
                          "stop_after_steps", "ledger_tolerance"});
   CaseConfig c;
@@ -101,6 +101,9 @@ CaseConfig case_config_from_json(const json& j) {
   opt(j, "dt", c.dt);
   opt(j, "skin", c.skin);
   opt(j, "servo_time", c.servo_time);
+  opt(j, "servo_integral", c.servo_integral);
+  opt(j, "hold_time", c.hold_time);
+  opt(j, "hold_outputs", c.hold_outputs);
   opt(j, "threads", c.threads);
   opt(j, "seed", c.seed);
   opt(j, "snapshot_interval", c.snapshot_interval);
@@ -118,7 +121,9 @@ json to_json(const CurveRow& r) {
               {"volumetric_strain", r.volumetric_strain}, {"volume_fraction", r.volume_fraction},
               {"coordination", r.coordination}, {"sliding_fraction", r.sliding_fraction},
               {"rolling_mobilised_fraction", r.rolling_mobilised_fraction}, {"spin_ratio", r.spin_ratio},
-              {"pressure", r.pressure}, {"shear_stress", r.shear_stress}, {"inertial_number", r.inertial_number},
+              {"pressure", r.pressure}, {"shear_stress", r.shear_stress}, {"shear_stress_gx", r.shear_stress_gx},
+              {"normal_stress_g", r.normal_stress_g}, {"normal_stress_target", r.normal_stress_target},
+              {"inertial_number", r.inertial_number},
               {"ledger_residual", r.ledger_residual}};
 }
 

@@ -132,7 +132,7 @@ Sample compress(const Model& model, Sample s, const PrepConfig& cfg, const std::
       throw std::runtime_error("sample preparation failed: " + (f.failed ? f.message : "non-finite contact force at step " + std::to_string(step)));
     }
     if (!measure) continue;
-    double sig[6];
+    double sig[9];
     stress_tensor(e, sig);
     P = 0;
     for (int a = 0; a < DIM; ++a) P += sig[a] / DIM;

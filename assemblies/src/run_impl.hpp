@@ -59,6 +59,7 @@ inline std::string case_key(const Sample& s, const CaseConfig& c, double dt, dou
   o.precision(17);
   o << "N=" << s.size() << " dim=" << s.dim << " b=" << to_string(c.boundary) << " ctl=" << to_string(c.control)
     << " gdot=" << gdot << " dt=" << dt << " P=" << c.pressure << " skin=" << c.skin << " servo=" << c.servo_time
+    << "," << c.servo_integral << " hold=" << c.hold_time << "," << c.hold_outputs
     << " model=" << c.model.normal << "," << c.model.tangential << "," << c.model.rolling << "," << c.model.twisting;
   for (const auto* m : {&c.model.normal_params, &c.model.tangential_params, &c.model.rolling_params, &c.model.twisting_params})
     for (const auto& [k, v] : *m) o << " " << k << "=" << v;
@@ -67,6 +68,7 @@ inline std::string case_key(const Sample& s, const CaseConfig& c, double dt, dou
 
 struct RunState {
   double E0 = 0, V0 = 0;
+  double servo_integral = 0;  // the servo's (1/T_i) ∫ e dt (driver.hpp Servo)
   double contact_sum = 0;
   std::int64_t contact_samples = 0;
   std::vector<CurveRow> rows;
@@ -78,7 +80,7 @@ void write_checkpoint(const Engine<DIM, Model>& e, const RunState& rs, const std
   {
     std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
     if (!o) throw std::runtime_error("cannot write checkpoint '" + tmp + "'");
-    o.write("RBCKPT02", 8);
+    o.write("RBCKPT03", 8);
     put_str(o, key);
     put(o, e.step_count); put(o, e.time); put(o, e.strain); put(o, e.lees_offset); put(o, e.shear_rate);
     put(o, e.wall_vx); put(o, e.wall_vg_top); put(o, e.lo); put(o, e.L);
@@ -90,7 +92,7 @@ void write_checkpoint(const Engine<DIM, Model>& e, const RunState& rs, const std
     put_vec(o, e.pi); put_vec(o, e.pj); put_vec(o, e.hist); put_vec(o, e.touch); put_vec(o, e.inc_start); put_vec(o, e.inc);
     for (int w = 0; w < 2; ++w) { put_vec(o, e.wall_hist[w]); put_vec(o, e.wall_touch[w]); }
     put_vec(o, e.wall_near); put_vec(o, e.wall_near_list); put(o, e.wall_g_build);
-    put(o, rs.E0); put(o, rs.V0); put(o, rs.contact_sum); put(o, rs.contact_samples);
+    put(o, rs.E0); put(o, rs.V0); put(o, rs.servo_integral); put(o, rs.contact_sum); put(o, rs.contact_samples);
     put_vec(o, rs.rows);
     o.write("END", 3);
     if (!o) throw std::runtime_error("write to '" + tmp + "' failed");
@@ -105,9 +107,9 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
   char magic[8];
   in.read(magic, 8);
   if (!in || std::string(magic, 6) != "RBCKPT") throw InputError("'" + path + "' is not a rollbench checkpoint");
-  if (std::string(magic, 8) != "RBCKPT02")
+  if (std::string(magic, 8) != "RBCKPT03")
     throw InputError("checkpoint '" + path + "' has format " + std::string(magic + 6, 2) +
-                     "; this rollbench reads format 02 only: delete the file to run the case from its start");
+                     "; this rollbench reads format 03 only: delete the file to run the case from its start");
   const std::string k = get_str(in);
   if (k != key)
     throw InputError("checkpoint '" + path + "' belongs to another case (" + k + "), not to this one (" + key + ")");
@@ -121,7 +123,7 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
   get_vec(in, e.pi); get_vec(in, e.pj); get_vec(in, e.hist); get_vec(in, e.touch); get_vec(in, e.inc_start); get_vec(in, e.inc);
   for (int w = 0; w < 2; ++w) { get_vec(in, e.wall_hist[w]); get_vec(in, e.wall_touch[w]); }
   get_vec(in, e.wall_near); get_vec(in, e.wall_near_list); get(in, e.wall_g_build);
-  get(in, rs.E0); get(in, rs.V0); get(in, rs.contact_sum); get(in, rs.contact_samples);
+  get(in, rs.E0); get(in, rs.V0); get(in, rs.servo_integral); get(in, rs.contact_sum); get(in, rs.contact_samples);
   get_vec(in, rs.rows);
   char end[3];
   in.read(end, 3);
@@ -155,18 +157,26 @@ void append_snapshot(const Engine<DIM, Model>& e, const std::string& path) {
 }
 
 template <int DIM, class Model>
-CurveRow make_row(const Engine<DIM, Model>& e, const RunState& rs, double d_mean, double rho_mean, double v_solid) {
+CurveRow make_row(const Engine<DIM, Model>& e, const RunState& rs, double d_mean, double rho_mean, double v_solid,
+                  double target) {
   constexpr int G = DIM - 1;
   CurveRow r;
   r.step = e.step_count;
   r.time = e.time;
   r.strain = e.strain;
-  double sig[6];
+  double sig[9];
   stress_tensor(e, sig);
   for (int c = 0; c < 6; ++c) r.stress[c] = sig[c];
   r.pressure = (sig[0] + sig[1] + (DIM == 3 ? sig[2] : 0.0)) / DIM;
-  // σ_xg (compressive positive) is negative for v_x = γ̇ g: τ = −σ_xg resists the imposed shear
-  r.shear_stress = -(G == 1 ? sig[3] : sig[4]);
+  r.normal_stress_g = sig[G];
+  r.normal_stress_target = target;
+  // σ_xg (compressive positive) is negative for v_x = γ̇ g: τ = −σ_xg resists the imposed shear.
+  // The LE images (and the walls) work against Σ F_x d_g (engine.hpp: ext power = γ̇ L_g Σ F_x
+  // over the image pairs), i.e. σ_xg = sym + anti; σ_gx = sym − anti differs from it when the
+  // laws put a net torque on the particles (M1, M2).
+  const int sym = G == 1 ? 3 : 4, anti = G == 1 ? 6 : 7;
+  r.shear_stress = -(sig[sym] + sig[anti]);
+  r.shear_stress_gx = -(sig[sym] - sig[anti]);
   r.stress_ratio = r.pressure != 0 ? r.shear_stress / r.pressure : 0.0;
   const double V = e.volume();
   r.volumetric_strain = std::log(V / rs.V0);
@@ -233,10 +243,14 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
     // LE: the box height changes by an affine map, every contact responds at once; walls: the
     // top wall's push needs t_wave = (H/d̄) sqrt(m̄/k_n) to cross the sample
     const double t_k = std::sqrt(m_mean / ts.k_n);
-    servo.tau = cfg.servo_time > 0 ? cfg.servo_time : (e.lees() ? 10.0 * t_k : std::max(10.0, e.L[G] / d_mean) * t_k);
+    servo.tau = cfg.servo_time > 0 ? cfg.servo_time : (e.lees() ? 2.0 * t_k : std::max(10.0, e.L[G] / d_mean) * t_k);
+    servo.t_int = cfg.servo_integral * servo.tau;
     servo.target = P0;
   }
-  const std::int64_t total_steps = std::max<std::int64_t>(1, std::llround(cfg.strain_end / (gdot * dt)));
+  const std::int64_t shear_steps = std::max<std::int64_t>(1, std::llround(cfg.strain_end / (gdot * dt)));
+  const std::int64_t hold_steps = cfg.hold_time > 0 ? std::max<std::int64_t>(1, std::llround(cfg.hold_time / dt)) : 0;
+  const std::int64_t hold_out_steps = hold_steps ? std::max<std::int64_t>(1, hold_steps / cfg.hold_outputs) : 1;
+  const std::int64_t total_steps = shear_steps + hold_steps;
   const std::int64_t out_steps = std::max<std::int64_t>(1, std::llround(cfg.output_interval / (gdot * dt)));
   const std::int64_t snap_steps = cfg.snapshot_interval > 0 ? std::max<std::int64_t>(1, std::llround(cfg.snapshot_interval / (gdot * dt))) : 0;
   const std::int64_t ckpt_steps = cfg.checkpoint_interval > 0 ? std::max<std::int64_t>(1, std::llround(cfg.checkpoint_interval / (gdot * dt))) : 0;
@@ -260,22 +274,31 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
     double ke_t, ke_r;
     e.kinetic(ke_t, ke_r);
     rs.E0 = ke_t + ke_r + e.last.stored[0] + e.last.stored[1] + e.last.stored[2] + e.last.stored[3];
-    rs.rows.push_back(make_row(e, rs, d_mean, rho_mean, v_solid));
+    rs.rows.push_back(make_row(e, rs, d_mean, rho_mean, v_solid, servo_on ? P0 : 0.0));
     if (obs.row) obs.row(rs.rows.back());
     if (snap_steps) {
       std::filesystem::remove(cfg.snapshot_path);
       append_snapshot(e, cfg.snapshot_path);
     }
   }
+  servo.integral = rs.servo_integral;
   const std::int64_t step0 = e.step_count;
   const double pair_steps0 = e.pair_steps;
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   double contact_sum_run = 0;
   std::int64_t contact_samples_run = 0;
+  // the hold phase: the shear stops (walls and LE images at rest), the servo goes on
+  auto stop_shear = [&] {
+    e.shear_rate = 0;
+    e.wall_vx[0] = e.wall_vx[1] = 0;
+  };
+  if (e.step_count >= shear_steps && hold_steps) stop_shear();  // resumed inside the hold
   while (e.step_count < total_steps) {
     const std::int64_t next = e.step_count + 1;
-    const bool out = next % out_steps == 0 || next == total_steps;
+    const bool holding = next > shear_steps;
+    const bool out = holding ? ((next - shear_steps) % hold_out_steps == 0 || next == total_steps)
+                             : (next % out_steps == 0 || next == shear_steps);
     const bool servo_step = servo_on && next % servo_every == 0;
     const bool ok = (out || servo_step) ? e.template step<true>() : e.template step<false>();
     if (!ok) {
@@ -292,18 +315,20 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
     }
     if (servo_step) {
       if (e.lees()) {
-        double sig[6];
+        double sig[9];
         stress_tensor(e, sig);
-        const double rate = servo.rate(sig[G]);
+        const double rate = servo.rate_pi(sig[G], servo_every * dt);
         e.stretch_axis(G, std::exp(rate * servo_every * dt), e.last.stress[G]);
       } else {
         const double A = DIM == 3 ? e.L[0] * e.L[1] : e.L[0];
-        e.wall_vg_top = e.L[G] * servo.rate(comp(Vec3{e.last.wall_force[1][0], e.last.wall_force[1][1], e.last.wall_force[1][2]}, G) / A);
+        e.wall_vg_top = e.L[G] * servo.rate_pi(comp(Vec3{e.last.wall_force[1][0], e.last.wall_force[1][1], e.last.wall_force[1][2]}, G) / A,
+                                               servo_every * dt);
       }
+      rs.servo_integral = servo.integral;
     }
     if (!e.lees()) e.shear_rate = (e.wall_vx[1] - e.wall_vx[0]) / e.L[G];
     if (out) {
-      rs.rows.push_back(make_row(e, rs, d_mean, rho_mean, v_solid));
+      rs.rows.push_back(make_row(e, rs, d_mean, rho_mean, v_solid, servo_on ? P0 : 0.0));
       if (obs.row) obs.row(rs.rows.back());
       if (obs.progress) {
         CaseProgress pg;
@@ -316,6 +341,7 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
         obs.progress(pg);
       }
     }
+    if (next == shear_steps && hold_steps) stop_shear();  // after the last shear row
     if (snap_steps && next % snap_steps == 0) append_snapshot(e, cfg.snapshot_path);
     if (ckpt_steps && next % ckpt_steps == 0) write_checkpoint(e, rs, key, cfg.checkpoint_path);
     if (cfg.stop_after_steps > 0 && next == cfg.stop_after_steps) {
@@ -327,6 +353,9 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
   }
   const double wall = elapsed();
   res.rows = rs.rows;
+  res.hold_from = res.rows.size();
+  for (std::size_t k = 0; k < res.rows.size(); ++k)
+    if (res.rows[k].step > shear_steps) { res.hold_from = k; break; }
   for (const auto& r : res.rows) res.max_ledger_residual = std::max(res.max_ledger_residual, std::abs(r.ledger_residual));
   res.ledger_closed = res.max_ledger_residual <= cfg.ledger_tolerance;
   Timing& tm = res.timing;

@@ -272,7 +272,8 @@ void write_curve_csv(const std::vector<CurveRow>& rows, const std::string& path)
   std::ostringstream o;
   o << std::setprecision(10);
   o << "step,time_s,strain,stress_ratio,volumetric_strain,volume_fraction,coordination,sliding_fraction,"
-       "rolling_mobilised_fraction,spin_ratio,pressure_Pa,shear_stress_Pa,inertial_number,"
+       "rolling_mobilised_fraction,spin_ratio,pressure_Pa,shear_stress_Pa,shear_stress_gx_Pa,normal_stress_g_Pa,"
+       "normal_stress_target_Pa,inertial_number,"
        "sigma_xx_Pa,sigma_yy_Pa,sigma_zz_Pa,sigma_xy_Pa,sigma_xz_Pa,sigma_yz_Pa,"
        "kinetic_translational_J,kinetic_rotational_J,stored_normal_J,stored_tangential_J,stored_rolling_J,"
        "stored_twisting_J,dissipated_normal_J,dissipated_tangential_J,dissipated_rolling_J,dissipated_twisting_J,"
@@ -280,7 +281,8 @@ void write_curve_csv(const std::vector<CurveRow>& rows, const std::string& path)
   for (const auto& r : rows) {
     o << r.step << "," << r.time << "," << r.strain << "," << r.stress_ratio << "," << r.volumetric_strain << ","
       << r.volume_fraction << "," << r.coordination << "," << r.sliding_fraction << "," << r.rolling_mobilised_fraction
-      << "," << r.spin_ratio << "," << r.pressure << "," << r.shear_stress << "," << r.inertial_number;
+      << "," << r.spin_ratio << "," << r.pressure << "," << r.shear_stress << "," << r.shear_stress_gx << ","
+      << r.normal_stress_g << "," << r.normal_stress_target << "," << r.inertial_number;
     for (double s : r.stress) o << "," << s;
     o << "," << r.kinetic_translational << "," << r.kinetic_rotational << "," << r.stored_normal << ","
       << r.stored_tangential << "," << r.stored_rolling << "," << r.stored_twisting << "," << r.dissipated_normal << ","

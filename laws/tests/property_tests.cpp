@@ -45,15 +45,14 @@ std::pair<Vec3, Vec3> rigid_rotation_torques(const SpinTorqueElasticForce& l, co
   return {q, q};
 }
 // contact_point_spring: v_r^CP = (a_i − a_j) Ω × n, ξ = v_r Δt, f = −k_r ξ − γ_r v_r (stick),
-// q_i = R* n × f
+// q_i = a_i n × f, q_j = −a_j n × f
 std::pair<Vec3, Vec3> rigid_rotation_torques(const ContactPointSpring& l, const ContactKinematics& k,
                                              const NormalOutput& fn, const Vec3& Om) {
   const Vec3 v = (k.a_i - k.a_j) * cross(Om, k.n);
   Vec3 f = -l.p.k_r * k.dt * v - l.p.gamma_r * v;
   // slip if |f| > μ_r,s F_lim: f = μ_r,d F_lim f̂
   if (norm(f) > l.p.mu_r_s * fn.f_limit) f = l.p.mu_r_d * fn.f_limit * unit_or_zero(f);
-  const Vec3 q = k.R_star * cross(k.n, f);
-  return {q, -q};
+  return {k.a_i * cross(k.n, f), -k.a_j * cross(k.n, f)};
 }
 // viscous_torque: q_i = −μ_r R* |F_n| (a_i − a_j) Ω_t
 std::pair<Vec3, Vec3> rigid_rotation_torques(const ViscousTorque& l, const ContactKinematics& k, const NormalOutput& fn,
@@ -80,8 +79,9 @@ constexpr bool passive_any_radii() {
 template <class L>
 double conjugacy_defect_rate(const L&, const ContactKinematics& k, const TorqueOutput& out) {
   if constexpr (requires { L::velocity; }) {
-    const Vec3 f_r = cross(out.torque_i, k.n) / k.R_star;  // q = R* n × f, f ⊥ n ⇒ f = q × n / R*
-    return dot(f_r, L::velocity(k) - rolling_velocity_luding(k));
+    // q_i = lever n × f, f ⊥ n ⇒ f = q_i × n / lever; the torques work against conjugate_velocity
+    const Vec3 f_r = cross(out.torque_i, k.n) / L::lever_i(k);
+    return dot(f_r, L::velocity(k) - L::conjugate_velocity(k));
   } else {
     return 0.0;
   }
@@ -415,11 +415,13 @@ TYPED_TEST(TorqueLaw, HistoryProjectionKeepsLength) {
 // constant), i spins sinusoidally, ω_i = 2π sin(2π t) (rad/s, 2 periods, θ_a = 1 rad: far beyond
 // every law's yield rotation with default parameters), rolling or twisting by the law's kind;
 // j fixed. Two variants: i rolls without sliding (v_t = 0) and i spins in place (sliding).
-// Work on the contact per step, from end-of-step torques: W = −(q_i·ω_i + q_j·ω_j) Δt.
-// Mismatch M = Σ (W − ΔU − P Δt). For a work-conjugate spring the only mismatch is the slider's
-// discretisation term (law.hpp: ½ k |Δξ|² per sticking step, O(Δt) in total), so M → 0 at first
-// order; a law whose element velocity is not the conjugate of its torque (KB under sliding of
-// unequal radii, contact_point_spring) leaves the defect I = ∫ f_r·(v_r − v_r^L) dt, and then
+// Work on the contact per step: for a law with history the trapezoidal rule of the leapfrog
+// integrator, W = −½(q_prev + q)·ω Δt (law.hpp's booking); for a history-free law its own
+// end-of-step torque, W = −(q_i·ω_i + q_j·ω_j) Δt. Mismatch M = Σ (W − ΔU − P Δt). For a
+// work-conjugate spring M is round-off where the torque is the spring's alone, and otherwise
+// of first order (a dashpot's end-of-step velocity, a normal-force-dependent limit), so M → 0
+// at first order or better; a law whose element velocity is not the conjugate of its torque (KB under sliding of
+// unequal radii) leaves the defect I = ∫ f_r·(v_r − v_r^L) dt, and then
 // M − I → 0 at first order while I itself stays finite: that failure is measured.
 struct Ledger {
   double mismatch = 0, defect = 0, work_abs = 0;
@@ -436,6 +438,7 @@ Ledger run_ledger(const L& law, double dt, bool sliding) {
   LinearSpringDashpot::State ls{};
   Ledger led;
   double U = 0.0;
+  Vec3 qi_prev{}, qj_prev{};
   const int steps = static_cast<int>(std::lround(2.0 / dt));
   for (int step = 1; step <= steps; ++step) {
     const double t = step * dt;
@@ -445,7 +448,11 @@ Ledger run_ledger(const L& law, double dt, bool sliding) {
     p.i.v = sliding ? Vec3{} : cross(k0.aw_i, n);
     const auto k = p.kinematics(dt);
     const TorqueOutput out = law.evaluate(k, normal.evaluate(k, ls), s);
-    const double W = -(dot(out.torque_i, k.w_i) + dot(out.torque_j, k.w_j)) * dt;
+    const double W = std::is_empty_v<typename L::State>
+                         ? -(dot(out.torque_i, k.w_i) + dot(out.torque_j, k.w_j)) * dt
+                         : -0.5 * (dot(qi_prev + out.torque_i, k.w_i) + dot(qj_prev + out.torque_j, k.w_j)) * dt;
+    qi_prev = out.torque_i;
+    qj_prev = out.torque_j;
     led.mismatch += W - (out.stored_energy - U) - out.power_dissipated * dt;
     led.defect += conjugacy_defect_rate(law, k, out) * dt;
     led.work_abs += std::abs(W);
@@ -477,8 +484,8 @@ TYPED_TEST(TorqueLaw, EnergyLedgerStepByStep) {
       EXPECT_LE(std::abs(ea), 0.05 * a.work_abs) << "ledger residual too large at Δt = 2e-5 s";
     }
     // the expected verdicts on the ledger
-    const bool nonconjugate =
-        std::is_same_v<L, ContactPointSpring> || (std::is_same_v<L, KuhnBagiSpring> && sliding);
+    // contact_point_spring's torques a_i n × f, −a_j n × f are conjugate to its v_r^CP (header)
+    const bool nonconjugate = std::is_same_v<L, KuhnBagiSpring> && sliding;
     if (nonconjugate) {
       EXPECT_GT(std::abs(a.defect), 1e-2 * a.work_abs) << "expected a measurable ledger defect";
       EXPECT_NEAR(b.defect / a.defect, 1.0, 0.05) << "the defect must not vanish with Δt";

@@ -123,6 +123,23 @@ SweepAnalysis analyse_sweep(const Preset& p, const fs::path& dir) {
                          window_mean(g, tp, p.steady_from, p.steady_from + w);
       }
       s.max_dilatancy_rate = max_windowed_slope(g, column(d.curve, &CurveRow::volumetric_strain), 5);
+      // the servo's bands (report.hpp)
+      const auto sg = column(d.curve, &CurveRow::normal_stress_ratio);
+      const BlockAverage sb = block_average(g, sg, p.steady_from, p.n_blocks);
+      s.servo_mean = sb.mean;
+      const double w = (g.back() - p.steady_from) / p.n_blocks;
+      s.servo_steady_dev = 0;
+      for (int k = 0; k < p.n_blocks; ++k)
+        s.servo_steady_dev = std::max(s.servo_steady_dev, std::abs(window_mean(g, sg, p.steady_from + k * w, p.steady_from + (k + 1) * w) - 1.0));
+      const int np = std::max(1, static_cast<int>(std::lround((p.steady_from - g.front()) / p.rdi_bin)));
+      s.servo_peak_dev = 0;
+      for (int k = 0; k < np; ++k) {
+        const double a0 = g.front() + k * (p.steady_from - g.front()) / np, a1 = g.front() + (k + 1) * (p.steady_from - g.front()) / np;
+        s.servo_peak_dev = std::max(s.servo_peak_dev, std::abs(window_mean(g, sg, a0, a1) - 1.0));
+      }
+      s.servo_ok = std::isfinite(s.servo_steady_dev) && std::isfinite(s.servo_peak_dev) &&
+                   s.servo_steady_dev <= kServoSteadyBand && s.servo_peak_dev <= kServoPeakBand;
+      s.inertial_number_measured = window_mean(g, column(d.curve, &CurveRow::inertial_number), p.steady_from, g.back());
     }
     a.steady.push_back(s);
   }
@@ -158,17 +175,21 @@ SweepAnalysis analyse_sweep(const Preset& p, const fs::path& dir) {
 void write_sweep_tables(const SweepAnalysis& a, const fs::path& dir) {
   {
     CsvTable t;
-    t.columns = {"model", "label", "state", "psd", "inertial_number", "status", "n_particles", "steps", "wall_s",
-                 "us_per_step", "ns_per_particle_step", "message"};
+    t.columns = {"model", "label", "state", "psd", "packing", "inertial_number_nominal", "dt_fraction", "status",
+                 "n_particles", "steps", "wall_s", "us_per_step", "ns_per_particle_step", "inertial_number_measured",
+                 "servo_mean", "servo_steady_dev", "servo_peak_dev", "servo_ok", "message"};
     for (std::size_t i = 0; i < a.cases.size(); ++i) {
       const auto& c = a.cases[i];
       const auto& s = a.steady[i];
       std::string msg = c.message;
       std::replace(msg.begin(), msg.end(), ',', ';');
       std::replace(msg.begin(), msg.end(), '\n', ' ');
-      t.add({c.spec.model, seed_label(c.spec.model), c.spec.state, c.spec.psd, num(c.spec.inertial_number), c.status,
+      t.add({c.spec.model, seed_label(c.spec.model), c.spec.state, c.spec.psd, std::to_string(c.spec.packing),
+             num(c.spec.inertial_number), num(c.spec.dt_fraction > 0 ? c.spec.dt_fraction : a.plan.dt_fraction), c.status,
              std::to_string(c.n_particles), std::to_string(c.steps), num(c.wall_seconds), num(s.us_per_step),
-             num(s.ns_per_particle_step), msg});
+             num(s.ns_per_particle_step), s.usable ? num(s.inertial_number_measured) : "nan",
+             s.usable ? num(s.servo_mean) : "nan", s.usable ? num(s.servo_steady_dev) : "nan",
+             s.usable ? num(s.servo_peak_dev) : "nan", s.usable ? (s.servo_ok ? "1" : "0") : "n/a", msg});
     }
     write_file_atomic(dir / "cases.csv", t.to_string());
   }
@@ -205,12 +226,13 @@ void write_sweep_tables(const SweepAnalysis& a, const fs::path& dir) {
   }
   {
     CsvTable t;
-    t.columns = {"model", "state", "psd", "inertial_number"};
+    t.columns = {"model", "state", "psd", "packing", "inertial_number_nominal", "dt_fraction"};
     for (const auto& c : curve_columns()) t.columns.push_back(c);
     for (const auto& c : a.cases) {
       const auto ct = curve_table(c.curve);
       for (const auto& row : ct.rows) {
-        std::vector<std::string> r{c.spec.model, c.spec.state, c.spec.psd, num(c.spec.inertial_number)};
+        std::vector<std::string> r{c.spec.model, c.spec.state, c.spec.psd, std::to_string(c.spec.packing),
+                                   num(c.spec.inertial_number), num(c.spec.dt_fraction > 0 ? c.spec.dt_fraction : a.plan.dt_fraction)};
         r.insert(r.end(), row.begin(), row.end());
         t.add(std::move(r));
       }
@@ -225,11 +247,20 @@ void write_sweep_tables(const SweepAnalysis& a, const fs::path& dir) {
         {"label", "-", "seed 000 model number (M1-M5) or empty"},
         {"state", "-", "initial state: dense (frictionless preparation) or loose (preparation friction > 0)"},
         {"psd", "-", "size distribution: narrow (r 0.3-0.4 mm) or wide (r 0.3-0.8 mm)"},
-        {"inertial_number", "-", "imposed I = gammadot d_mean sqrt(rho/P)"},
+        {"packing", "-", "index of the independent packing (preparation seed = plan seed + packing)"},
+        {"inertial_number_nominal", "-", "imposed I = gammadot d_mean sqrt(rho/P0), P0 the servo target"},
+        {"dt_fraction", "-", "time step / contact time t_c of the case"},
+        {"inertial_number_measured", "-", "gammadot d_mean sqrt(rho/P) with the measured P"},
+        {"normal_stress_ratio", "-", "sigma_gg / sigma_0: the normal stress the servo holds, over its target"},
+        {"tau_gx_over_p", "-", "-sigma_gx/P; differs from tau_over_p (-sigma_xg/P) when the laws put net torques on the particles (M1, M2)"},
+        {"servo_mean", "-", "steady-window mean of sigma_gg/sigma_0"},
+        {"servo_steady_dev", "-", "largest |block mean of sigma_gg/sigma_0 - 1| over the steady window (band 0.02)"},
+        {"servo_peak_dev", "-", "largest |bin mean of sigma_gg/sigma_0 - 1| over [0, steady_from] (band 0.05)"},
+        {"servo_ok", "-", "1: both servo deviations inside their bands; 0: the case is kept out of verdicts"},
         {"step", "-", "time step index"},
         {"time_s", "s", "simulated time since the start of shear"},
         {"gamma", "-", "shear strain"},
-        {"tau_over_p", "-", "shear stress ratio tau_xy/P"},
+        {"tau_over_p", "-", "shear stress ratio -sigma_xg/P (the component the Lees-Edwards boundary works against)"},
         {"volumetric_strain", "-", "ln(V/V0), positive = dilation"},
         {"solid_fraction", "-", "solid area fraction"},
         {"coordination", "-", "Z = 2 contacts / particles"},

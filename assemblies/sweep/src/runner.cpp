@@ -19,7 +19,8 @@ namespace rollbench::sweep {
 std::vector<std::string> curve_columns() {
   return {"step",           "time_s",          "gamma",           "tau_over_p",         "volumetric_strain",
           "solid_fraction", "coordination",    "sliding_fraction", "rolling_mobilised_fraction",
-          "spin_over_vorticity", "pressure_pa", "inertial_number", "kinetic_energy_j",  "stored_energy_j",
+          "spin_over_vorticity", "pressure_pa", "normal_stress_ratio", "tau_gx_over_p", "inertial_number_measured",
+          "kinetic_energy_j",  "stored_energy_j",
           "dissipated_energy_j", "dissipated_rolling_j", "external_work_j", "ledger_residual"};
 }
 
@@ -29,7 +30,8 @@ CsvTable curve_table(const std::vector<CurveRow>& rows) {
   for (const auto& r : rows)
     t.add({std::to_string(r.step), num(r.time), num(r.gamma), num(r.tau_over_p), num(r.volumetric_strain),
            num(r.solid_fraction), num(r.coordination), num(r.sliding_fraction), num(r.rolling_mobilised_fraction),
-           num(r.spin_over_vorticity), num(r.pressure), num(r.inertial_number), num(r.kinetic_energy),
+           num(r.spin_over_vorticity), num(r.pressure), num(r.normal_stress_ratio), num(r.tau_gx_over_p),
+           num(r.inertial_number), num(r.kinetic_energy),
            num(r.stored_energy), num(r.dissipated_energy), num(r.dissipated_rolling), num(r.external_work),
            num(r.ledger_residual)});
   return t;
@@ -54,6 +56,8 @@ std::vector<CurveRow> curve_rows(const CsvTable& t) {
     r.rolling_mobilised_fraction = cols[k++][i];
     r.spin_over_vorticity = cols[k++][i];
     r.pressure = cols[k++][i];
+    r.normal_stress_ratio = cols[k++][i];
+    r.tau_gx_over_p = cols[k++][i];
     r.inertial_number = cols[k++][i];
     r.kinetic_energy = cols[k++][i];
     r.stored_energy = cols[k++][i];
@@ -245,22 +249,33 @@ SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& back
                  p.name.c_str(), cases.size(), cases.size() - todo.size(), todo.size(), p.jobs, backend.name().c_str());
 
   // Samples: one per (state, psd), prepared once, written atomically, reused.
-  std::vector<std::pair<const InitialState*, const SizeDistribution*>> prep;
+  // One sample per (state, psd, packing); packing k is prepared with seed + k.
+  struct PrepJob {
+    const InitialState* state;
+    const SizeDistribution* psd;
+    int packing;
+    std::string id;
+  };
+  std::vector<PrepJob> prep;
   for (const auto& s : p.states)
     for (const auto& d : p.psds)
-      if (samples_needed.count(s.name + "_" + d.name) && !fs::is_regular_file(o.out / "samples" / (s.name + "_" + d.name + ".sample")))
-        prep.emplace_back(&s, &d);
+      for (int k = 0; k < p.n_packings; ++k) {
+        CaseSpec probe{"", s.name, d.name, 0.0, 0, k, 0.0, p.n_packings > 1, false};
+        const std::string id = probe.sample_id();
+        if (samples_needed.count(id) && !fs::is_regular_file(o.out / "samples" / (id + ".sample")))
+          prep.push_back({&s, &d, k, id});
+      }
   parallel_for(prep.size(), p.jobs, [&](std::size_t i, std::size_t) {
-    const auto& [s, d] = prep[i];
-    const fs::path file = o.out / "samples" / (s->name + "_" + d->name + ".sample");
+    const PrepJob& job = prep[i];
+    const fs::path file = o.out / "samples" / (job.id + ".sample");
     fs::create_directories(file.parent_path());
     const auto ts = Clock::now();
-    if (!o.quiet) std::fprintf(stderr, "[sweep] preparing sample %s_%s\n", s->name.c_str(), d->name.c_str());
+    if (!o.quiet) std::fprintf(stderr, "[sweep] preparing sample %s\n", job.id.c_str());
     const fs::path tmp = temporary_name(file);
-    backend.prepare_sample(p, *s, *d, tmp);
+    backend.prepare_sample(p, *job.state, *job.psd, job.packing, tmp);
     fs::rename(tmp, file);
     if (!o.quiet)
-      std::fprintf(stderr, "[sweep] sample %s_%s ready in %s\n", s->name.c_str(), d->name.c_str(),
+      std::fprintf(stderr, "[sweep] sample %s ready in %s\n", job.id.c_str(),
                    fmt_duration(std::chrono::duration<double>(Clock::now() - ts).count()).c_str());
   });
 
@@ -293,6 +308,7 @@ SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& back
         break;
       }
     write_file_atomic(dir / "curve.csv", curve_table(out.curve).to_string());
+    if (!out.hold.empty()) write_file_atomic(dir / "hold.csv", curve_table(out.hold).to_string());
     nlohmann::ordered_json j;
     j["case"] = c.id();
     j["model"] = c.model;
@@ -311,6 +327,9 @@ SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& back
     j["solid_fraction_initial"] = out.solid_fraction_initial;
     j["strain_reached"] = out.curve.empty() ? 0.0 : out.curve.back().gamma;
     j["curve"] = "curve.csv";
+    j["hold"] = out.hold.empty() ? "" : "hold.csv";
+    j["packing"] = c.packing;
+    j["dt_fraction"] = c.dt_fraction > 0 ? c.dt_fraction : p.dt_fraction;
     j["snapshot"] = fs::exists(dir / "snapshot.dump") ? "snapshot.dump" : "";
     // result.json last: from here on the case is finished
     write_file_atomic(dir / "result.json", j.dump(2) + "\n");

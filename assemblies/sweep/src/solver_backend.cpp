@@ -1,6 +1,7 @@
 // rollbench sweep — the solver backend (solver_backend.hpp).
 #include "rollbench/sweep/solver_backend.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #ifdef ROLLBENCH_HAVE_SOLVER
@@ -14,15 +15,30 @@ namespace {
 
 namespace as = rollbench::assemblies;
 
+// The contact model of a case. Normal law: the linear spring–dashpot with restitution e, or
+// Luding's elasto-plastic law (seed 000's), k_1 = κ P, k_p = plastic_ratio k_1, φ_f =
+// plastic_depth, no adhesion, and a constant dashpot γ_n = −2 ln e sqrt(m̄_eff k_1)/sqrt(π² +
+// ln² e), the linear oscillator's at the loading stiffness for a pair of mean particles
+// (m̄_eff = ½ ρ π R̄², unit depth in 2D).
 as::ModelSpec model_spec(const Preset& p, const std::string& rolling, double mean_radius, double friction) {
   as::ModelSpec m;
   // 2D: the contact force scale is P d̄ (P in N/m per unit depth), so δ/d̄ ~ P/k_n: k_n = κ P
   const double k_n = p.stiffness_level * p.pressure;
-  m.normal = "linear_spring_dashpot";
-  m.normal_params = {{"k_n", k_n}, {"e", p.restitution}};
+  if (p.normal_law == "luding_adhesive") {
+    const double m_mean = p.dimension == 2 ? p.density * M_PI * mean_radius * mean_radius
+                                           : p.density * 4.0 / 3.0 * M_PI * mean_radius * mean_radius * mean_radius;
+    const double le = std::log(p.restitution);
+    const double gamma_n = p.restitution < 1 ? -2.0 * le * std::sqrt(0.5 * m_mean * k_n) / std::sqrt(M_PI * M_PI + le * le) : 0.0;
+    m.normal = "luding_adhesive";
+    m.normal_params = {{"k_1", k_n}, {"k_p", p.plastic_ratio * k_n}, {"k_c", 0.0}, {"phi_f", p.plastic_depth},
+                       {"gamma_n", gamma_n}};
+  } else {
+    m.normal = "linear_spring_dashpot";
+    m.normal_params = {{"k_n", k_n}, {"e", p.restitution}};
+  }
   m.tangential = "spring_dashpot_slider";
   m.tangential_params = {{"k_t", p.kt_over_kn * k_n}, {"mu_s", friction}, {"mu_d", friction}};
-  m.rolling = rolling;
+  m.rolling = parse_model(rolling).law;
   m.rolling_params = rolling_params(p, rolling, k_n, mean_radius);
   m.twisting = "none";
   return m;
@@ -32,7 +48,8 @@ class SolverBackend final : public CaseBackend {
  public:
   std::string name() const override { return "rollbench::assemblies"; }
 
-  void prepare_sample(const Preset& p, const InitialState& s, const SizeDistribution& d, const fs::path& file) override {
+  void prepare_sample(const Preset& p, const InitialState& s, const SizeDistribution& d, int packing,
+                      const fs::path& file) override {
     as::PrepConfig cfg;
     cfg.dim = p.dimension;
     cfg.n = p.n_particles;
@@ -44,7 +61,7 @@ class SolverBackend final : public CaseBackend {
     cfg.model = model_spec(p, "none", 0.5 * d.mean_diameter(), s.prep_friction);
     cfg.prep_friction = s.prep_friction;
     cfg.dt_factor = p.dt_fraction;
-    cfg.seed = p.seed;
+    cfg.seed = p.seed + static_cast<std::uint64_t>(packing);
     cfg.threads = 1;
     const as::Sample sample = as::prepare_sample(cfg);
     sample.save(file.string());
@@ -61,7 +78,7 @@ class SolverBackend final : public CaseBackend {
     cfg.strain_end = p.strain_max;
     cfg.output_interval = p.strain_max / p.curve_points;
     cfg.model = model_spec(p, c.model, 0.5 * sample.mean_diameter(), p.mu);
-    cfg.dt_factor = p.dt_fraction;
+    cfg.dt_factor = c.dt_fraction > 0 ? c.dt_fraction : p.dt_fraction;
     cfg.threads = 1;
     cfg.seed = p.seed;
     cfg.snapshot_interval = p.strain_max;
@@ -72,8 +89,18 @@ class SolverBackend final : public CaseBackend {
     CaseOutcome out;
     out.n_particles = static_cast<int>(sample.size());
     out.solid_fraction_initial = sample.volume_fraction;
+    if (c.hold) {
+      // hold_time_tc contact times of the loading stiffness, t_c = π sqrt(m_min/k_n)
+      const double k_n = p.stiffness_level * p.pressure;
+      double r_min = INFINITY;
+      for (double r : sample.radius) r_min = std::min(r_min, r);
+      const double m_min = p.dimension == 2 ? p.density * M_PI * r_min * r_min : p.density * 4.0 / 3.0 * M_PI * std::pow(r_min, 3);
+      cfg.hold_time = p.hold_time * M_PI * std::sqrt(m_min / k_n);
+      cfg.hold_outputs = 100;
+    }
     res = as::run_case(sample, cfg, obs);
-    for (const auto& r : res.rows) {
+    for (std::size_t ri = 0; ri < res.rows.size(); ++ri) {
+      const auto& r = res.rows[ri];
       CurveRow o;
       o.step = r.step;
       o.time = r.time;
@@ -86,6 +113,8 @@ class SolverBackend final : public CaseBackend {
       o.rolling_mobilised_fraction = r.rolling_mobilised_fraction;
       o.spin_over_vorticity = r.spin_ratio;
       o.pressure = r.pressure;
+      o.normal_stress_ratio = r.normal_stress_target > 0 ? r.normal_stress_g / r.normal_stress_target : std::nan("");
+      o.tau_gx_over_p = r.pressure != 0 ? r.shear_stress_gx / r.pressure : 0.0;
       o.inertial_number = r.inertial_number;
       o.kinetic_energy = r.kinetic_translational + r.kinetic_rotational;
       o.stored_energy = r.stored_normal + r.stored_tangential + r.stored_rolling + r.stored_twisting;
@@ -93,7 +122,7 @@ class SolverBackend final : public CaseBackend {
       o.dissipated_rolling = r.dissipated_rolling;
       o.external_work = r.external_work;
       o.ledger_residual = r.ledger_residual;
-      out.curve.push_back(o);
+      (ri < res.hold_from ? out.curve : out.hold).push_back(o);
     }
     switch (res.status) {
       case as::CaseStatus::ok: out.status = res.ledger_closed ? "ok" : "ledger_open"; break;

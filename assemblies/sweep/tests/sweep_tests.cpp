@@ -47,7 +47,7 @@ class SyntheticBackend final : public rs::CaseBackend {
   std::mutex m;
 
   std::string name() const override { return "synthetic (test double)"; }
-  void prepare_sample(const rs::Preset&, const rs::InitialState& s, const rs::SizeDistribution& d,
+  void prepare_sample(const rs::Preset&, const rs::InitialState& s, const rs::SizeDistribution& d, int,
                       const fs::path& file) override {
     ++samples;
     rs::write_file_atomic(file, "synthetic sample " + s.name + " " + d.name + "\n");

@@ -135,11 +135,17 @@ struct CaseConfig {
   double pressure = 0.0;          // target normal stress σ_gg, Pa; 0: the sample's pressure
   double strain_end = 1.0;        // total shear strain γ of the run
   double output_interval = 0.01;  // strain between curve rows
+  // Hold phase (the assembly's static-state test): after strain_end the shear stops (γ̇ = 0,
+  // the LE images and the walls at rest) and the run goes on for hold_time with the normal
+  // control unchanged; hold_outputs rows, equally spaced in time, follow the shear rows.
+  double hold_time = 0.0;         // s; 0: no hold
+  int hold_outputs = 50;
   ModelSpec model;
   double dt_factor = 0.02;        // Δt = dt_factor t_c (t_c = π sqrt(m_min/k_n))
   double dt = 0.0;                // > 0: explicit Δt, s (error above the stability estimate)
   double skin = 0.1;              // Verlet skin, in units of d̄
-  double servo_time = 0.0;        // servo relaxation time, s; 0: the documented default
+  double servo_time = 0.0;        // servo relaxation time τ_s, s; 0: the documented default
+  double servo_integral = 4.0;    // servo integral time T_i in units of τ_s (4: critical damping); 0: proportional only
   int threads = 1;
   std::uint64_t seed = 1;
   double snapshot_interval = 0.0;  // strain between LAMMPS dumps; 0: none
@@ -156,7 +162,7 @@ struct CaseConfig {
 struct CurveRow {
   std::int64_t step = 0;
   double time = 0, strain = 0;
-  double stress_ratio = 0;        // τ/P, τ = σ_xg
+  double stress_ratio = 0;        // τ/P, τ = −σ_xg (the component the boundary works against)
   double volumetric_strain = 0;   // ln(V/V0), > 0 dilation
   double volume_fraction = 0;
   double coordination = 0;        // Z = 2 contacts/N (walls count once)
@@ -164,9 +170,12 @@ struct CurveRow {
   double rolling_mobilised_fraction = 0;  // contacts whose rolling law is at its limit
   double spin_ratio = 0;          // ⟨ω·(ĝ × x̂)⟩ / (γ̇/2)
   double pressure = 0;            // tr σ / dim
-  double shear_stress = 0;        // σ_xg
-  double inertial_number = 0;     // γ̇ d̄ sqrt(ρ/P)
-  double stress[6]{};             // σ_xx, σ_yy, σ_zz, σ_xy, σ_xz, σ_yz
+  double shear_stress = 0;        // τ = −σ_xg: Σ F_x d_g/V, the stress the imposed shear works against
+  double shear_stress_gx = 0;     // −σ_gx (Σ F_g d_x/V); ≠ τ when the laws put net torques on particles (M1, M2)
+  double normal_stress_g = 0;     // σ_gg, the stress the servo holds
+  double normal_stress_target = 0;  // σ_0 of the servo (0 at constant volume)
+  double inertial_number = 0;     // measured γ̇ d̄ sqrt(ρ/P), P = tr σ/dim
+  double stress[6]{};             // symmetric part: σ_xx, σ_yy, σ_zz, σ_xy, σ_xz, σ_yz
   // Energy ledger (verification.md C), J, cumulative since the start of the run.
   double kinetic_translational = 0, kinetic_rotational = 0;
   double stored_normal = 0, stored_tangential = 0, stored_rolling = 0, stored_twisting = 0;
@@ -197,6 +206,7 @@ struct CaseResult {
   double t_c = 0;             // contact time it came from, s
   double shear_rate = 0;      // γ̇ used, 1/s
   std::vector<CurveRow> rows;
+  std::size_t hold_from = 0;  // rows[hold_from…] belong to the hold phase (rows.size(): none)
   Timing timing;
 };
 

@@ -12,11 +12,18 @@
 // carries the power dissipated in the step and the energy stored after it, so that callers keep
 // an exact energy ledger.
 //
-// Energy bookkeeping of the discrete slider (used by every spring–dashpot–slider below): the
-// power dissipated in a step is the dashpot's γ|v|² plus, on slip, the spring energy removed
-// by the reset, ½k(|ξ_trial|² − |ξ_reset|²), divided by Δt. With the work on the spring taken
-// by the trapezoidal rule, stored-energy change plus dissipation equals work exactly; with
-// end-of-step forces the two differ by ½k|Δξ|² per step (first order in Δt).
+// Energy bookkeeping of the discrete slider (used by every spring–dashpot–slider below). The
+// integrator (leapfrog: the law at step n+1 sees v_{n+½}, and ξ += v_{n+½} Δt is exactly the
+// relative displacement of that step) transfers energy into a contact by the trapezoidal rule,
+// ½(f_n + f_{n+1})·Δx (kinetic energy of the half-step velocities telescopes to that sum).
+// The slider books its spring accordingly: on slip the dissipated energy is the mean spring
+// force times the slip displacement, ½k(ξ_old + ξ_new)·(ξ_trial − ξ_new), with ξ_old the
+// history at entry (in the current frame) and ξ_trial = ξ_old + vΔt; so that stored-energy
+// change plus dissipation is exactly the trapezoidal work ½k(ξ_old + ξ_new)·vΔt of the spring,
+// in stick and in slip. The dashpot books γ|v|². (The earlier booking, the energy removed by
+// the reset ½k(|ξ_trial|² − |ξ_new|²), exceeded the work by ½k|vΔt|² per sliding step: first
+// order in Δt, 40–60 % of a sliding ball's loss at Δt = t_c/50, and it left every assembly's
+// energy ledger open.) Rolling and torsion sliders, EPSD and Iwashita–Oda use the same rule.
 //
 // Written for vectorising compilers: the laws the solver's hot loop uses take both sides of a
 // stick/slip or push/release decision and select (vec3.hpp `select`), instead of branching; and
@@ -93,6 +100,7 @@ inline TorqueOutput constant_torque_against_rolling(double M, const ContactKinem
 // One spring–dashpot–slider step on a history vector that the caller has already put into
 // the current frame (projected into the tangent plane, or onto n for torsion):
 //   ξ += v Δt;  f0 = −k ξ − γ v;  if |f0| > f_static: f = f_dynamic f̂0, ξ = −(f + γ v)/k.
+// Dissipated power: γ|v|² + ½k(ξ_old + ξ)·(ξ_trial − ξ)/Δt (the booking at the top).
 // Luding (2008) §2.2 eqs. 7–10 for the tangential force; the same element is used in rolling
 // and torsion with pseudo-forces. Returns f, and the step's dissipated power and stored energy.
 struct SliderStep {
@@ -107,11 +115,12 @@ inline SliderStep spring_dashpot_slider(Vec3& xi, const Vec3& v, double k, doubl
   // Both branches (stick, slip) are evaluated and selected, without control flow, so that a
   // loop over many contacts vectorises; the results are those of the branched form.
   SliderStep out;
+  const Vec3 xi_old = xi;
   xi += dt * v;
+  const Vec3 xi_trial = xi;
   const Vec3 f0 = -k * xi - gamma * v;
   const double f0_len = norm(f0);
   const bool slip = f0_len > f_static;
-  const double e_trial = 0.5 * k * norm2(xi);
   // slip: f = f_dynamic f̂0; stick: f = f0 (scale 1 is exact)
   const double scale = slip ? f_dynamic / f0_len : 1.0;
   out.f = scale * f0;
@@ -121,7 +130,8 @@ inline SliderStep spring_dashpot_slider(Vec3& xi, const Vec3& v, double k, doubl
   const Vec3 xi_reset = select(k > 0.0, (-1.0 / k) * (out.f + gamma * v), Vec3{});
   xi = select(slip, xi_reset, xi);
   const double e_after = 0.5 * k * norm2(xi);
-  const double slip_energy = slip ? e_trial - e_after : 0.0;
+  // mean spring force × slip displacement (the comment at the top); exactly 0 in stick
+  const double slip_energy = 0.5 * k * dot(xi_old + xi, xi_trial - xi);
   out.slipping = slip;
   out.stored_energy = e_after;
   out.power_dissipated = gamma * norm2(v) + (dt > 0.0 ? slip_energy / dt : 0.0);

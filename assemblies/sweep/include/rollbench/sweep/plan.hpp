@@ -50,14 +50,36 @@ struct InitialState {
   double prep_friction = 0;   // sliding friction during preparation, −
 };
 
+// Extra cases that tell a sign law's rate effect from the integrator's (issue 9): each listed
+// model runs at `inertial_number` with Δt = t_c × dt_fraction (for every state, size
+// distribution and packing), beside the plan's own cases at the default Δt. With the plan's
+// fastest rate I_f and dt_fraction = ½ × the default, one probe at I_f isolates Δt at fixed I;
+// a probe at I_f/2 with the same halved Δt keeps the chatter number ω_chatter/γ̇ ∝ Δt/γ̇ of the
+// default-Δt case at I_f while I changes.
+struct DtProbe {
+  double inertial_number = 0;
+  double dt_fraction = 0;
+  std::vector<std::string> models;
+};
+
 struct Preset {
   std::string name;
+  std::string about;           // one line: what the preset is for
   int dimension = 2;
   int n_particles = 0;
+  // Rolling models (registry names). "NAME+elastic_force" runs NAME with its switch
+  // use_elastic_force = 1 (the torque limit from the elastic normal force, not the total one).
   std::vector<std::string> models;
   std::vector<InitialState> states;
   std::vector<SizeDistribution> psds;
+  int n_packings = 1;          // independent packings per (state, psd): preparation seeds seed, seed+1, …
   std::vector<double> inertial_numbers;  // ascending, I of each rate
+  std::vector<DtProbe> dt_probes;        // see DtProbe
+  double hold_time = 0;        // > 0: after strain_max the shear stops and the servo holds for this
+                               // many contact times t_c (cases at the fastest rate and the probes)
+  std::string normal_law = "linear_spring_dashpot";  // or "luding_adhesive" (seed 000's, Luding 2008)
+  double plastic_ratio = 5.0;  // luding_adhesive: k_p/k_1 (Luding 2008 uses k_2 up to 5 k_1)
+  double plastic_depth = 0.05; // luding_adhesive: φ_f
   double strain_max = 0;       // total shear strain of each case
   double steady_from = 0;      // γ_ss: steady-state averages over [γ_ss, strain_max]
   int n_blocks = 0;            // blocks of the steady-state average
@@ -77,9 +99,24 @@ struct Preset {
   int jobs = 2;                // cases run concurrently
 };
 
-// "quick", "paper" or "tiny" (the ctest size). Unknown name: std::invalid_argument listing them.
-Preset make_preset(std::string_view name);
+// A built-in preset by name ("quick", "paper", "decisive", "tiny"; their JSON files are
+// assemblies/sweep/presets/NAME.json, compiled in), or a preset file of the same format (a
+// path ending in .json: copy a built-in one with `rollbench sweep --print-preset NAME` and
+// edit it). Unknown name or bad file: std::invalid_argument naming the field, the value and
+// what is allowed.
+Preset make_preset(std::string_view name_or_file);
 std::vector<std::string> preset_names();
+// The preset of a JSON text (the format of plan.json and of presets/*.json). `where` names the
+// source in error messages. Unknown keys are errors.
+Preset preset_from_json(const std::string& text, const std::string& where);
+
+// Registry name and switch of a model entry ("relative_constant_torque+elastic_force" →
+// {"relative_constant_torque", true}).
+struct ModelEntry {
+  std::string law;
+  bool elastic_force = false;
+};
+ModelEntry parse_model(const std::string& entry);
 
 // Checks every field (names the field, value and allowed range); std::invalid_argument.
 void validate(const Preset& p);
@@ -89,12 +126,18 @@ struct CaseSpec {
   std::string state;
   std::string psd;
   double inertial_number = 0;
-  int rate_index = 0;  // 0 = slowest
-  std::string id() const;           // e.g. "luding_spring__dense__narrow__I0.002"
-  std::string sample_id() const { return state + "_" + psd; }
+  int rate_index = 0;  // 0 = slowest; −1: a Δt probe (DtProbe), not one of the plan's rates
+  int packing = 0;     // 0 … n_packings − 1
+  double dt_fraction = 0;  // Δt/t_c of this case; 0: the preset's dt_fraction
+  bool multi_packing = false;  // the plan has n_packings > 1 (the ids then name the packing)
+  bool hold = false;   // a hold phase follows the shear (Preset::hold_time)
+  // e.g. "luding_spring__dense__narrow__I0.002"; with packings "…__p3", with a probe "…__dt0.01"
+  std::string id() const;
+  std::string sample_id() const;  // "dense_narrow", with packings "dense_narrow_p3"
 };
 
-// Every case of the plan, in a fixed order (model, state, psd, rate).
+// Every case of the plan, in a fixed order (model, state, psd, rate; then packing; then the
+// Δt probes in the same order).
 std::vector<CaseSpec> enumerate_cases(const Preset& p);
 
 const SizeDistribution& psd_of(const Preset& p, const std::string& name);

@@ -53,7 +53,16 @@ struct SteadyRow {
   double us_per_step = 0;             // wall microseconds per time step
   double ns_per_particle_step = 0;
   bool usable = false;                // finished, not failed, and reached the steady window
+  // How well the servo held σ_gg = σ_0 (issue 9): the largest |m − 1| of the block means m of
+  // σ_gg/σ_0 over the steady window (the blocks of the steady averages), and of its bin means
+  // (bins of rdi_bin strain) over [0, steady_from], through the peak. servo_ok: within
+  // kServoSteadyBand and kServoPeakBand; a case outside is flagged and kept out of verdicts.
+  double servo_steady_dev = 0, servo_peak_dev = 0, servo_mean = 0;
+  bool servo_ok = false;
+  double inertial_number_measured = 0;  // steady-window mean of the measured I
 };
+inline constexpr double kServoSteadyBand = 0.02;
+inline constexpr double kServoPeakBand = 0.05;
 
 struct RateRow {
   std::string model, state, psd;

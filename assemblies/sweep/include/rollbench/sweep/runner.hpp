@@ -37,7 +37,9 @@ struct CurveRow {
   double rolling_mobilised_fraction = 0;  // contacts at the rolling limit / contacts, −
   double spin_over_vorticity = 0;         // ⟨ω·(ĝ×x̂)⟩ / (γ̇/2), − (1: grains turn with the mean flow)
   double pressure = 0;                    // tr σ / dim, Pa (2D: N/m)
-  double inertial_number = 0;             // measured γ̇ d̄ sqrt(ρ/P), −
+  double normal_stress_ratio = 0;         // σ_gg/σ_0: the normal stress the servo holds over its target, −
+  double tau_gx_over_p = 0;               // −σ_gx/P: differs from τ/P = −σ_xg/P when the laws put net torques on particles (M1, M2)
+  double inertial_number = 0;             // measured γ̇ d̄ sqrt(ρ/P), − (column inertial_number_measured)
   double kinetic_energy = 0;              // translational + rotational, J
   double stored_energy = 0;               // normal + tangential + rolling + twisting springs, J
   double dissipated_energy = 0;           // cumulative, J
@@ -55,6 +57,7 @@ struct CaseOutcome {
   std::string status = "ok";  // "ok", "failed", "ledger_open" (finished, energy ledger not closed)
   std::string message;        // why it failed (step, particle, quantity), or ""
   std::vector<CurveRow> curve;
+  std::vector<CurveRow> hold;  // the hold phase after the shear (Preset::hold_time), if any
   long long steps = 0;
   double wall_seconds = 0;
   int n_particles = 0;
@@ -70,7 +73,8 @@ class CaseBackend {
  public:
   virtual ~CaseBackend() = default;
   virtual std::string name() const = 0;
-  virtual void prepare_sample(const Preset& p, const InitialState& s, const SizeDistribution& d,
+  // packing: 0 … n_packings − 1 (independent preparations, seed + packing)
+  virtual void prepare_sample(const Preset& p, const InitialState& s, const SizeDistribution& d, int packing,
                               const fs::path& file) = 0;
   virtual CaseOutcome run_case(const Preset& p, const CaseSpec& c, const fs::path& sample_file,
                                const fs::path& snapshot, const std::function<void(double strain)>& progress) = 0;

@@ -20,8 +20,8 @@
 // State: M (N·m), the spring torque on i.
 // Expected verdicts (laws.md §6): objective (with the projection); rate independent with the
 // dashpot off; holds a static state; parallelogram loop 4 M_m (θ_a − θ_y), θ_y = M_m/k_r.
-// Energy: stored |M^k|²/(2 k_r); dissipated: dashpot (f) C_r |ω_rel,t|² plus, on slip,
-// (|M^k_trial|² − M_m²)/(2 k_r Δt). With k_r fixed (linear k_n, constant R*) the ledger closes
+// Energy: stored |M^k|²/(2 k_r); dissipated: dashpot (f) C_r |ω_rel,t|² plus, on slip, the
+// mean spring torque times the slip rotation, (M_old + M)·(M_trial − M)/(2 k_r Δt) (law.hpp). With k_r fixed (linear k_n, constant R*) the ledger closes
 // as the slider of law.hpp does; with an overlap-dependent k_n (Hertz) the stored energy jumps
 // when k_r changes at fixed M — the known suspect of verification.md A5.
 #pragma once
@@ -76,8 +76,10 @@ struct Epsd {
     // worked on in a local and stored once (in-place updates of the history blocked GCC's
     // vectorisation of the solver's contact loop: "compilation time alias")
     Vec3 M = history_to_current_frame(s.M, k);
+    const Vec3 M_old = M;
     // M^k += −k_r Δθ_r, Δθ_r = ω_rel,t Δt
     M += (-k_r * k.dt) * k.w_rel_t;
+    const Vec3 M_trial = M;
     const double m2 = norm2(M);
     const bool slip = m2 > M_m * M_m;
     // At the limit the spring torque is scaled back to |M| = M_m: scale = M_m/|M| there, else 1,
@@ -88,8 +90,9 @@ struct Epsd {
     const double scale = std::min(1.0, M_m / m_len);
     M = scale * M;
     s.M = M;
-    const double excess = slip ? m2 - M_m * M_m : 0.0;  // no `&&`: it would branch
-    const double slip_energy = k_r > 0.0 ? excess / (2.0 * k_r) : 0.0;
+    // mean spring torque × slip rotation, (M_old + M)·(M_trial − M)/(2 k_r): the trapezoidal
+    // booking of law.hpp's slider (exactly 0 below the limit, where M = M_trial)
+    const double slip_energy = k_r > 0.0 ? dot(M_old + M, M_trial - M) / (2.0 * k_r) : 0.0;
     out.slipping = slip;
     // C_r = η_r 2 sqrt(I_r k_r), times f at full mobilisation
     const double C_r = p.eta_r * 2.0 * std::sqrt(k.I_r * k_r) * (out.slipping ? p.f : 1.0);

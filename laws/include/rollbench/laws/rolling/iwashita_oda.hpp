@@ -14,7 +14,7 @@
 // Parameters: alpha (−), J_n (−). State: M (N·m), the rolling moment on i.
 // Expected verdicts (laws.md §6): objective (with the projection); rate independent; holds a
 // static state; parallelogram loop 4 α r N (θ_a − θ_y).
-// Energy: stored |M|²/(2 K_r); dissipated on slip (|M_trial|² − (α r N)²)/(2 K_r Δt). Because
+// Energy: stored |M|²/(2 K_r); dissipated on slip (M_old + M)·(M_trial − M)/(2 K_r Δt) (law.hpp). Because
 // K_r ∝ N, the stored energy changes with N at fixed M: under normal-load cycling the ledger does
 // not close (measured by the battery, verification.md A5).
 #pragma once
@@ -61,13 +61,16 @@ struct IwashitaOda {
     // slip threshold α r N
     const double M_max = p.alpha * r * N;
     s.M = history_to_current_frame(s.M, k);
+    const Vec3 M_old = s.M;
     // M += −K_r Δθ_r
     s.M += (-K_r * k.dt) * k.w_rel_t;
+    const Vec3 M_trial = s.M;
     const double m2 = norm2(s.M);
     double slip_energy = 0.0;
     if (m2 > M_max * M_max) {
       s.M = M_max > 0.0 ? (M_max / std::sqrt(m2)) * s.M : Vec3{};
-      if (K_r > 0.0) slip_energy = (m2 - M_max * M_max) / (2.0 * K_r);
+      // mean spring torque × slip rotation (the trapezoidal booking of law.hpp's slider)
+      if (K_r > 0.0) slip_energy = dot(M_old + s.M, M_trial - s.M) / (2.0 * K_r);
       out.slipping = true;
     }
     out.torque_i = s.M;

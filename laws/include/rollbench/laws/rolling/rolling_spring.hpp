@@ -7,8 +7,10 @@
 //      about n by the frame spin ½(ω_i + ω_j)·n Δt (history_to_current_frame, kinematics.hpp);
 //   2. ξ_r += v_r Δt;   3. f_r0 = −k_r ξ_r − γ_r v_r;
 //   4. |f_r0| > μ_r,s F_lim: f_r = μ_r,d F_lim f̂_r0, ξ_r = −(f_r + γ_r v_r)/k_r; else f_r = f_r0;
-//   5. torque on i  q_i = R* n × f_r, on j −q_i.
-// Maximum rolling torque μ_r R* F_lim; angular stiffness k_r R*². F_lim = F_n^el + k_c δ.
+//   5. torque on i  q_i = R* n × f_r, on j −q_i (M4, M5); for the contact-point reading
+//      q_i = a_i n × f_r, q_j = −a_j n × f_r (see below).
+// Maximum rolling torque μ_r R* F_lim (contact point: μ_r a_i F_lim on i); angular stiffness
+// k_r R*² (contact point: k_r a_i² for i turning against a fixed j). F_lim = F_n^el + k_c δ.
 // Parameters: k_r (N/m, a pseudo-force stiffness), gamma_r (kg/s), mu_r_s, mu_r_d (−).
 // State: ξ_r (m), the rolling spring.
 //
@@ -20,10 +22,23 @@
 // static state, parallelogram loop 4 M_m (θ_a − θ_y); contact_point_spring objective only for
 // equal radii.
 //
-// Energy: the torques do work q_i·ω_rel = f_r·v_r^L on the pair. For v_r = v_r^L the spring
-// ledger closes; for v_r^KB (sliding, unequal radii) and v_r^CP the spring is driven by a
-// velocity that is not the one its torque works against, and the battery measures the
-// consequence.
+// Energy: the torques R* n × f_r, −R* n × f_r do work q_i·ω_i + q_j·ω_j = f_r·v_r^L on the
+// pair. For v_r = v_r^L the spring ledger closes; for v_r^KB (sliding, unequal radii) the spring
+// is driven by a velocity that is not the one its torque works against, and the battery
+// measures the consequence.
+//
+// The contact-point reading (rollbench's decision, issue 9). laws.md §4 step 5 puts R* n × f_r
+// on every variant; on v_r^CP that is not work-conjugate: for equal radii v_r^CP = 2 v_r^L, so
+// the spring is charged twice as fast as its torque works and the law is M5 with k_r doubled
+// and an energy ledger that cannot close (measured in the assemblies: residual 0.34–0.36 in
+// every quick-sweep case). rollbench therefore applies the force f_r at the contact point of
+// each body, the form whose power is exactly f_r·v_r^CP:
+//   q_i = a_i n × f_r,  q_j = −a_j n × f_r
+// (q_i·ω_i + q_j·ω_j = f_r·[(a_i ω_i − a_j ω_j) × n]). The ledger closes; the law stays
+// objective only for equal radii, and for unequal radii q_i + q_j = (a_i − a_j) n × f_r ≠ 0
+// (no angular-momentum balance of the pair, like M1 and M2). For equal radii (a = 2R*) it is
+// M5 with the lever a in place of R*: the same maximum torque with μ_r/2 and the same angular
+// stiffness with k_r/4. On a wall a_i = R*, a_j ω_j = 0: identical to M5.
 #pragma once
 
 #include "rollbench/laws/law.hpp"
@@ -54,11 +69,17 @@ struct RollingSpringState {
 };
 
 // Shared implementation; `Velocity` is one of the named rolling velocities of kinematics.hpp.
-template <Vec3 (*Velocity)(const ContactKinematics&)>
+// `ContactPointLevers`: torques a_i n × f_r, −a_j n × f_r (work-conjugate to v_r^CP) instead of
+// ±R* n × f_r (work-conjugate to v_r^L).
+template <Vec3 (*Velocity)(const ContactKinematics&), bool ContactPointLevers = false>
 struct RollingSpringOn {
   using Params = RollingSpringParams;
   using State = RollingSpringState;
   static constexpr auto velocity = Velocity;  // the rolling velocity this spring is driven by
+  // the velocity the torques work against: power q_i·ω_i + q_j·ω_j = f_r · conjugate_velocity
+  static constexpr auto conjugate_velocity = ContactPointLevers ? &rolling_velocity_contact_point : &rolling_velocity_luding;
+  // lever arm of f_r on body i: |q_i| = lever_i |f_r|
+  static double lever_i(const ContactKinematics& k) { return ContactPointLevers ? k.a_i : k.R_star; }
   Params p;
 
   // i ↔ j: n → −n, ω_rel → −ω_rel, ṅ → −ṅ, and every one of the three rolling velocities is
@@ -72,12 +93,19 @@ struct RollingSpringOn {
     const SliderStep st =
         spring_dashpot_slider(s.xi, v_r, p.k_r, p.gamma_r, p.mu_r_s * fn.f_limit, p.mu_r_d * fn.f_limit, k.dt);
     TorqueOutput out;
-    // q_i = R* n × f_r
-    out.torque_i = k.R_star * cross(k.n, st.f);
-    out.torque_j = -out.torque_i;
+    const Vec3 nf = cross(k.n, st.f);
+    if constexpr (ContactPointLevers) {
+      // q_i = a_i n × f_r, q_j = −a_j n × f_r; a wall (a_j = ∞) does not turn: no torque on it
+      out.torque_i = k.a_i * nf;
+      out.torque_j = select(std::isinf(k.a_j), Vec3{}, -k.a_j * nf);
+    } else {
+      // q_i = R* n × f_r, q_j = −q_i
+      out.torque_i = k.R_star * nf;
+      out.torque_j = -out.torque_i;
+    }
     out.power_dissipated = st.power_dissipated;
     out.stored_energy = st.stored_energy;
-    out.max_torque = p.mu_r_s * k.R_star * fn.f_limit;
+    out.max_torque = p.mu_r_s * lever_i(k) * fn.f_limit;
     out.slipping = st.slipping;
     return out;
   }
@@ -103,13 +131,14 @@ struct KuhnBagiSpring : RollingSpringOn<&rolling_velocity_kuhn_bagi> {
   explicit KuhnBagiSpring(const Params& params) { p = params; validate_params(info.name, p); }
 };
 
-struct ContactPointSpring : RollingSpringOn<&rolling_velocity_contact_point> {
+struct ContactPointSpring : RollingSpringOn<&rolling_velocity_contact_point, true> {
   static constexpr LawInfo info{
       "contact_point_spring", LawKind::rolling,
       "rolling spring–dashpot–slider on the contact-point velocity (other reading of Model 4)",
       "Holmes et al. 2016 (seed 002) eq. 7 velocity; Kratos model B; laws.md §4",
-      "v_r = (a_i ω_i − a_j ω_j) × n; f_r = −k_r ξ_r − γ_r v_r, |f_r| ≤ μ_r F_lim; q_i = R* n × f_r",
-      "xi_r: rolling spring, m", "objective only for equal radii; rate independent; static state; parallelogram loop"};
+      "v_r = (a_i ω_i − a_j ω_j) × n; f_r = −k_r ξ_r − γ_r v_r, |f_r| ≤ μ_r F_lim; q_i = a_i n × f_r, q_j = −a_j n × f_r",
+      "xi_r: rolling spring, m",
+      "objective only for equal radii; no torque balance for unequal radii; rate independent; static state; parallelogram loop"};
   ContactPointSpring() = default;
   explicit ContactPointSpring(const Params& params) { p = params; validate_params(info.name, p); }
 };
