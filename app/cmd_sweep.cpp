@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "rollbench/laws/registry.hpp"
+#include "rollbench/sweep/decide.hpp"
 #include "rollbench/sweep/report.hpp"
 #include "rollbench/sweep/solver_backend.hpp"
 
@@ -39,18 +40,33 @@ void add_sweep_command(CLI::App& app) {
   static std::vector<std::string> models;
   static bool resume = false, quiet = false;
   static int jobs = 0;
-  cmd->add_option("--preset", preset, "quick (minutes, 2D, 256 disks), paper (quasi-static, hours) or tiny (tests)");
+  cmd->add_option("--preset", preset,
+                  "quick (minutes, 2D, 256 disks), decisive (seed 000's decision, ~5 core-hours), paper (quasi-static, "
+                  "hours), tiny (tests), or a preset file NAME.json");
+  static std::string print_preset;
+  cmd->add_option("--print-preset", print_preset, "print a built-in preset's JSON (copy it, edit it, pass it to --preset) and exit");
   cmd->add_option("--out", out, "sweep folder (plan.json, samples/, cases/, tables)");
   cmd->add_option("--models", models, "rolling laws to sweep (registry names); default: the preset's seven")->delimiter(',');
   cmd->add_option("--jobs", jobs, "cases run concurrently (default 2)");
   cmd->add_flag("--resume", resume, "continue an interrupted sweep: finished cases are kept, never recomputed");
   cmd->add_flag("--quiet", quiet, "no progress lines");
   cmd->callback([] {
+    if (!print_preset.empty()) {
+      std::fputs(sweep::plan_json(sweep::make_preset(print_preset)).c_str(), stdout);
+      return;
+    }
     const sweep::Preset p = sweep_preset(preset, models, jobs);
     auto backend = sweep::make_solver_backend();
     const auto summary = sweep::run_sweep(p, {out, resume, quiet}, *backend);
     const auto a = sweep::analyse_sweep(p, out);
     sweep::write_sweep_tables(a, out);
+    if (p.n_packings > 1) {
+      // the multi-packing design: verdicts by difference in differences (decide.hpp)
+      const auto rows = sweep::decide(a);
+      sweep::write_decision_tables(a, rows, out);
+      sweep::write_decision_report(a, rows, out);
+      std::printf("decision tables: %s/verdict.csv, verdict.md\n", out.c_str());
+    }
     std::printf("sweep '%s': %zu cases (%d computed, %d reused, %d failed) in %.0f s; tables in %s/\n", p.name.c_str(),
                 summary.cases.size(), summary.computed, summary.reused, summary.failed, summary.wall_seconds, out.c_str());
     for (const auto& r : a.rates)

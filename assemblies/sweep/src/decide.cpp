@@ -1,0 +1,282 @@
+// rollbench sweep — the decision on seed 000's question: per-packing statistics and verdicts
+// (decide.hpp). The pictures and the prose are in decide_report.cpp.
+#include "rollbench/sweep/decide.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
+
+namespace rollbench::sweep {
+namespace {
+
+std::vector<double> column(const std::vector<CurveRow>& c, double CurveRow::*m) {
+  std::vector<double> v;
+  v.reserve(c.size());
+  for (const auto& r : c) v.push_back(r.*m);
+  return v;
+}
+
+// Window means of one usable case whose servo held.
+struct CaseMeans {
+  double mu = 0, ev = 0;
+};
+
+// (model, psd, packing, inertial number, Δt fraction) → means
+using Key = std::tuple<std::string, std::string, int, double, double>;
+
+std::map<Key, CaseMeans> case_means(const SweepAnalysis& a) {
+  std::map<Key, CaseMeans> out;
+  const Preset& p = a.plan;
+  for (std::size_t i = 0; i < a.cases.size(); ++i) {
+    const CaseData& c = a.cases[i];
+    const SteadyRow& s = a.steady[i];
+    if (!s.usable || !s.servo_ok || c.status == "failed") continue;
+    const auto g = column(c.curve, &CurveRow::gamma);
+    const double hi = std::min(p.strain_max, g.back());
+    CaseMeans m;
+    m.mu = window_mean(g, column(c.curve, &CurveRow::tau_over_p), p.steady_from, hi);
+    m.ev = window_mean(g, column(c.curve, &CurveRow::volumetric_strain), p.steady_from, hi);
+    const double dtf = c.spec.dt_fraction > 0 ? c.spec.dt_fraction : p.dt_fraction;
+    out[{c.spec.model, c.spec.psd, c.spec.packing, c.spec.inertial_number, dtf}] = m;
+  }
+  return out;
+}
+
+bool same(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
+
+const CaseMeans* find(const std::map<Key, CaseMeans>& m, const std::string& model, const std::string& psd, int k,
+                      double I, double dtf) {
+  for (const auto& [key, v] : m)
+    if (std::get<0>(key) == model && std::get<1>(key) == psd && std::get<2>(key) == k && same(std::get<3>(key), I) &&
+        same(std::get<4>(key), dtf))
+      return &v;
+  return nullptr;
+}
+
+// Least-squares slope of y against ln x.
+double log_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double lx = std::log(x[i]);
+    sx += lx, sy += y[i], sxx += lx * lx, sxy += lx * y[i];
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+// Which normal force enters the model's torque limit (laws' headers; README's conversion table).
+std::string force_in_limit(const std::string& entry) {
+  const ModelEntry e = parse_model(entry);
+  if (e.law == "none") return "-";
+  if (e.elastic_force) return "elastic";
+  if (e.law == "spin_torque_total_force" || e.law == "relative_constant_torque" || e.law == "epsd" ||
+      e.law == "constant_directional_torque" || e.law == "capped_viscous_torque")
+    return "total";
+  if (e.law == "spin_torque_elastic_force" || e.law == "iwashita_oda") return "elastic";
+  return "elastic+cohesion (F_lim)";  // the spring–dashpot–sliders' μ_r F_lim
+}
+
+bool significant(const Replicates& r, double k) { return r.n() >= 3 && std::abs(r.mean) > k * r.se; }
+
+}  // namespace
+
+Replicates replicates(std::vector<double> values) {
+  Replicates r;
+  r.values = std::move(values);
+  const double n = static_cast<double>(r.values.size());
+  if (r.values.empty()) {
+    r.mean = r.sd = r.se = std::nan("");
+    return r;
+  }
+  for (double v : r.values) r.mean += v / n;
+  if (r.values.size() < 2) {
+    r.sd = r.se = std::nan("");
+    return r;
+  }
+  double ss = 0;
+  for (double v : r.values) ss += (v - r.mean) * (v - r.mean);
+  r.sd = std::sqrt(ss / (n - 1));
+  r.se = r.sd / std::sqrt(n);
+  return r;
+}
+
+std::string verdict_of(const Replicates& d) {
+  if (d.n() < 3 || !std::isfinite(d.se)) return "undecided";
+  if (std::abs(d.mean) > 3 * d.se && std::abs(d.mean) > kMinEffect) return "rate_dependent";
+  if (std::abs(d.mean) + 2 * d.se < kEquivalenceMargin) return "rate_independent";
+  return "undecided";
+}
+
+std::vector<DidRow> decide(const SweepAnalysis& a) {
+  const Preset& p = a.plan;
+  std::vector<DidRow> rows;
+  if (p.inertial_numbers.size() < 2) return rows;
+  const auto means = case_means(a);
+  const double I_s = p.inertial_numbers.front(), I_f = p.inertial_numbers.back();
+  const double dt0 = p.dt_fraction;
+  auto has = [&](const std::string& m) { return std::find(p.models.begin(), p.models.end(), m) != p.models.end(); };
+  // probes of the plan: (I, Δt fraction) at the fastest rate (same I) and at the same chatter number
+  std::vector<std::pair<double, double>> same_I, same_chatter;
+  for (const auto& pr : p.dt_probes) {
+    if (same(pr.inertial_number, I_f)) same_I.push_back({pr.inertial_number, pr.dt_fraction});
+    else if (same(pr.dt_fraction / pr.inertial_number, dt0 / I_f)) same_chatter.push_back({pr.inertial_number, pr.dt_fraction});
+  }
+  for (const auto& d : p.psds) {
+    for (const std::string ref : {"none", "luding_spring"}) {
+      if (!has(ref)) continue;
+      for (const auto& m : p.models) {
+        if (m == ref || (ref == "luding_spring" && m == "none")) continue;
+        DidRow r;
+        r.model = m;
+        r.label = seed_label(m);
+        r.psd = d.name;
+        r.normal_law = p.normal_law;
+        r.force_in_limit = force_in_limit(m);
+        r.reference = ref;
+        std::vector<double> delta, did, did_ev, did_slope, dt_eff, chat_eff;
+        for (int k = 0; k < p.n_packings; ++k) {
+          const auto* ms = find(means, m, d.name, k, I_s, dt0);
+          const auto* mf = find(means, m, d.name, k, I_f, dt0);
+          const auto* rs = find(means, ref, d.name, k, I_s, dt0);
+          const auto* rf = find(means, ref, d.name, k, I_f, dt0);
+          if (!ms || !mf || !rs || !rf) continue;
+          delta.push_back(mf->mu - ms->mu);
+          did.push_back((mf->mu - ms->mu) - (rf->mu - rs->mu));
+          did_ev.push_back((mf->ev - ms->ev) - (rf->ev - rs->ev));
+          // slope over every rate, when all rates of both are there
+          std::vector<double> I, ym, yr;
+          for (double x : p.inertial_numbers) {
+            const auto* a1 = find(means, m, d.name, k, x, dt0);
+            const auto* a2 = find(means, ref, d.name, k, x, dt0);
+            if (a1 && a2) I.push_back(x), ym.push_back(a1->mu), yr.push_back(a2->mu);
+          }
+          if (I.size() == p.inertial_numbers.size()) did_slope.push_back(log_slope(I, ym) - log_slope(I, yr));
+          for (const auto& [Ip, dtp] : same_I) {
+            const auto* a1 = find(means, m, d.name, k, Ip, dtp);
+            const auto* a2 = find(means, ref, d.name, k, Ip, dtp);
+            if (a1 && a2) dt_eff.push_back((a1->mu - mf->mu) - (a2->mu - rf->mu));
+          }
+          for (const auto& [Ip, dtp] : same_chatter) {
+            const auto* a1 = find(means, m, d.name, k, Ip, dtp);
+            const auto* a2 = find(means, ref, d.name, k, Ip, dtp);
+            if (a1 && a2) chat_eff.push_back((a1->mu - mf->mu) - (a2->mu - rf->mu));
+          }
+        }
+        r.delta = replicates(delta);
+        r.did = replicates(did);
+        r.did_ev = replicates(did_ev);
+        r.did_slope = replicates(did_slope);
+        r.dt_effect = replicates(dt_eff);
+        r.chatter_effect = replicates(chat_eff);
+        r.verdict = verdict_of(r.did);
+        r.power = std::isfinite(r.did.se) ? std::max(3 * r.did.se, kMinEffect) : std::nan("");
+        rows.push_back(std::move(r));
+      }
+    }
+  }
+  // mechanisms (need the verdicts of the elastic-force variants)
+  for (auto& r : rows) {
+    r.mechanism = "-";
+    if (r.verdict != "rate_dependent") continue;
+    if (significant(r.dt_effect, 2) && !significant(r.chatter_effect, 2)) {
+      r.mechanism = "dt_regularisation";
+      continue;
+    }
+    const ModelEntry e = parse_model(r.model);
+    if (!e.elastic_force) {
+      for (const auto& v : rows)
+        if (v.model == r.model + "+elastic_force" && v.psd == r.psd && v.reference == r.reference &&
+            v.verdict == "rate_independent")
+          r.mechanism = "dashpot_in_limit";
+    }
+    if (r.mechanism == "-") r.mechanism = "law";
+  }
+  return rows;
+}
+
+void write_decision_tables(const SweepAnalysis& a, const std::vector<DidRow>& rows, const fs::path& dir) {
+  {
+    CsvTable t;
+    t.columns = {"model", "label", "psd", "normal_law", "force_in_limit", "reference", "did", "se", "n_packings",
+                 "verdict", "mechanism", "power", "delta", "delta_se", "did_volumetric_strain", "did_volumetric_strain_se",
+                 "did_slope_dmu_dlnI", "did_slope_se", "dt_effect", "dt_effect_se", "chatter_effect", "chatter_effect_se"};
+    for (const auto& r : rows)
+      t.add({r.model, r.label, r.psd, r.normal_law, r.force_in_limit, r.reference, num(r.did.mean), num(r.did.se),
+             std::to_string(r.did.n()), r.verdict, r.mechanism, num(r.power), num(r.delta.mean), num(r.delta.se),
+             num(r.did_ev.mean), num(r.did_ev.se), num(r.did_slope.mean), num(r.did_slope.se), num(r.dt_effect.mean),
+             num(r.dt_effect.se), num(r.chatter_effect.mean), num(r.chatter_effect.se)});
+    write_file_atomic(dir / "verdict.csv", t.to_string());
+  }
+  {
+    // every per-packing value behind verdict.csv (the packings in the order they were usable)
+    CsvTable t;
+    t.columns = {"model", "psd", "reference", "quantity", "replicate", "value"};
+    for (const auto& r : rows) {
+      auto put = [&](const char* q, const Replicates& x) {
+        for (std::size_t k = 0; k < x.values.size(); ++k)
+          t.add({r.model, r.psd, r.reference, q, std::to_string(k), num(x.values[k])});
+      };
+      put("delta", r.delta);
+      put("did", r.did);
+      put("did_volumetric_strain", r.did_ev);
+      put("did_slope_dmu_dlnI", r.did_slope);
+      put("dt_effect", r.dt_effect);
+      put("chatter_effect", r.chatter_effect);
+    }
+    write_file_atomic(dir / "did_packings.csv", t.to_string());
+  }
+  {
+    CsvTable t;
+    t.columns = {"psd", "claim", "status", "reason"};
+    for (const auto& c : seed_000_claims(rows)) {
+      std::string reason = c.reason;
+      std::replace(reason.begin(), reason.end(), ',', ';');
+      t.add({c.psd, c.claim, c.status, reason});
+    }
+    write_file_atomic(dir / "seed_000_claims.csv", t.to_string());
+  }
+  (void)a;
+}
+
+std::vector<SeedClaim> seed_000_claims(const std::vector<DidRow>& rows) {
+  auto verdict = [&](const std::string& model, const std::string& psd, const std::string& ref) -> std::string {
+    for (const auto& r : rows)
+      if (r.model == model && r.psd == psd && r.reference == ref) return r.verdict;
+    return "missing";
+  };
+  std::vector<SeedClaim> out;
+  // A model "separates with shear speed" when its DiD against free rolling (`none`) is
+  // rate_dependent; M5 is compared with `none`, M1–M4 with `none` (the seed compared raw curves,
+  // so inertia common to all laws is what the reference removes).
+  const std::vector<std::string> sign = {"spin_torque_total_force", "spin_torque_elastic_force", "relative_constant_torque"};
+  auto judge = [&](const std::string& psd, const std::vector<std::string>& dependent,
+                   const std::vector<std::string>& independent, const std::string& text) {
+    SeedClaim c{psd, text, "confirmed", ""};
+    bool refuted = false, undecided = false;
+    for (const auto& m : dependent) {
+      const std::string v = verdict("" + m, psd, "none");
+      c.reason += seed_label(m) + " " + v + "; ";
+      if (v == "rate_independent") refuted = true;
+      else if (v != "rate_dependent") undecided = true;
+    }
+    for (const auto& m : independent) {
+      const std::string v = verdict(m, psd, "none");
+      c.reason += seed_label(m) + " " + v + "; ";
+      if (v == "rate_dependent") refuted = true;
+      else if (v != "rate_independent") undecided = true;
+    }
+    c.status = refuted ? "refuted" : undecided ? "undecided" : "confirmed";
+    c.reason += "(DiD against none; rule in decide.hpp)";
+    out.push_back(c);
+  };
+  judge("narrow", sign, {"kuhn_bagi_spring", "luding_spring"},
+        "narrow PSD: M1-M3 curves separate with shear speed, M4 and M5 do not");
+  std::vector<std::string> m1to4 = sign;
+  m1to4.push_back("kuhn_bagi_spring");
+  judge("wide", m1to4, {"luding_spring"}, "wide PSD: only M5 stays rate independent");
+  return out;
+}
+
+}  // namespace rollbench::sweep
