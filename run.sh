@@ -10,7 +10,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${ROLLBENCH_BUILD_DIR:-$here/build}"
 
 packages=(cmake g++ make pkg-config libeigen3-dev libboost-dev libgsl-dev libgtest-dev libbenchmark-dev
-          libcli11-dev nlohmann-json3-dev gnuplot-nox)
+          libcli11-dev nlohmann-json3-dev gnuplot-nox parallel)
 
 setup() {
   local missing=()

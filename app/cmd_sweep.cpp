@@ -1,5 +1,6 @@
 // `rollbench sweep`: the shear-rate sweep of the rolling models (assemblies.md §3).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -35,20 +36,57 @@ sweep::Preset sweep_preset(const std::string& preset, const std::vector<std::str
 
 void add_sweep_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "shear-rate sweep of the rolling models (quick or paper preset)");
-  static std::string preset = "quick", out = "sweep";
+  static std::string preset = "quick", out = "sweep", shard, cases_file;
   static std::vector<std::string> models;
-  static bool resume = false, quiet = false;
-  static int jobs = 0;
+  static bool resume = false, quiet = false, list_cases = false;
+  static int jobs = 0, emit_slurm = 0;
   cmd->add_option("--preset", preset, "quick (minutes, 2D, 256 disks), paper (quasi-static, hours) or tiny (tests)");
   cmd->add_option("--out", out, "sweep folder (plan.json, samples/, cases/, tables)");
   cmd->add_option("--models", models, "rolling laws to sweep (registry names); default: the preset's seven")->delimiter(',');
   cmd->add_option("--jobs", jobs, "cases run concurrently (default 2)");
   cmd->add_flag("--resume", resume, "continue an interrupted sweep: finished cases are kept, never recomputed");
   cmd->add_flag("--quiet", quiet, "no progress lines");
-  cmd->callback([] {
+  auto* o_shard = cmd->add_option("--shard", shard,
+                                  "K/N: run only shard K of N, the cases whose index i in --list-cases has i mod N = K-1 "
+                                  "(merge the shard folders with `rollbench merge`)");
+  auto* o_cases = cmd->add_option("--cases", cases_file, "run only the cases listed in FILE (one id per line, as --list-cases prints)");
+  o_shard->excludes(o_cases);
+  cmd->add_flag("--list-cases", list_cases, "print the ids of the plan's cases (of the --shard or --cases selection) in plan order and stop");
+  auto* o_slurm = cmd->add_option("--emit-slurm", emit_slurm,
+                                  "print a Slurm job-array script that runs the sweep as N shards into --out (as an "
+                                  "absolute path) and merges them, and stop");
+  o_slurm->excludes(o_shard)->excludes(o_cases);
+  cmd->callback([o_slurm] {
+    // every input checked before any work
     const sweep::Preset p = sweep_preset(preset, models, jobs);
+    sweep::CaseSelection selection;
+    if (!shard.empty()) selection = sweep::parse_shard(shard);
+    if (!cases_file.empty()) selection = sweep::read_case_list(cases_file);
+    if (o_slurm->count() > 0) {
+      sweep::SlurmScript s;
+      s.rollbench = std::filesystem::canonical("/proc/self/exe").string();
+      s.preset = preset;
+      s.models = models;
+      s.out = std::filesystem::absolute(out).lexically_normal();
+      s.shards = emit_slurm;
+      s.jobs = p.jobs;
+      std::fputs(sweep::slurm_script(s, sweep::enumerate_cases(p).size()).c_str(), stdout);
+      return;
+    }
+    if (list_cases) {
+      for (const auto& c : sweep::select_cases(sweep::enumerate_cases(p), selection)) std::printf("%s\n", c.id().c_str());
+      return;
+    }
     auto backend = sweep::make_solver_backend();
-    const auto summary = sweep::run_sweep(p, {out, resume, quiet}, *backend);
+    const auto summary = sweep::run_sweep(p, {out, resume, quiet, selection}, *backend);
+    if (!selection.all()) {
+      // a shard holds part of the sweep: its tables would describe missing cases, so none are written
+      std::printf("sweep '%s', %s: %zu of %zu cases (%d computed, %d reused, %d failed) in %.0f s in %s/; merge the "
+                  "shard folders with `rollbench merge --preset %s --out DIR SHARD...`\n",
+                  p.name.c_str(), selection.describe().c_str(), summary.cases.size(), sweep::enumerate_cases(p).size(),
+                  summary.computed, summary.reused, summary.failed, summary.wall_seconds, out.c_str(), p.name.c_str());
+      return;
+    }
     const auto a = sweep::analyse_sweep(p, out);
     sweep::write_sweep_tables(a, out);
     std::printf("sweep '%s': %zu cases (%d computed, %d reused, %d failed) in %.0f s; tables in %s/\n", p.name.c_str(),

@@ -10,6 +10,7 @@ void add_laws_command(CLI::App& app);    // cmd_laws.cpp    (laws/)
 void add_verify_command(CLI::App& app);  // cmd_verify.cpp  (singlecontact/, verification/)
 void add_run_command(CLI::App& app);     // cmd_run.cpp     (assemblies/: one case)
 void add_sweep_command(CLI::App& app);   // cmd_sweep.cpp   (assemblies/: shear-rate sweeps)
+void add_merge_command(CLI::App& app);   // cmd_merge.cpp   (assemblies/: the shards of a sweep)
 void add_report_command(CLI::App& app);  // cmd_report.cpp  (the main job)
 void add_bench_command(CLI::App& app);   // cmd_bench.cpp   (benchmarks/)
 

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   rollbench::app::add_verify_command(app);
   rollbench::app::add_run_command(app);
   rollbench::app::add_sweep_command(app);
+  rollbench::app::add_merge_command(app);
   rollbench::app::add_report_command(app);
   rollbench::app::add_bench_command(app);
   try {

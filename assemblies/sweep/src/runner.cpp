@@ -196,7 +196,7 @@ bool all_finite(const CurveRow& r) {
   return true;
 }
 
-void prepare_folder(const Preset& p, const SweepOptions& o) {
+void prepare_folder(const Preset& p, const SweepOptions& o, const std::vector<CaseSpec>& selected) {
   const fs::path plan_file = o.out / "plan.json";
   const std::string plan = plan_json(p);
   if (fs::exists(o.out) && !fs::is_directory(o.out))
@@ -207,6 +207,7 @@ void prepare_folder(const Preset& p, const SweepOptions& o) {
         throw std::invalid_argument("cannot resume: the sweep in '" + o.out.string() +
                                     "' was started with a different plan (see its plan.json, preset '" + p.name +
                                     "' asked now); resume with the same options or choose another --out");
+      check_selection_record(o.out, o.selection, selected);
       return;
     }
     // a fresh run over an earlier sweep of ours: clear its results first
@@ -215,12 +216,13 @@ void prepare_folder(const Preset& p, const SweepOptions& o) {
     bool ours = true;
     for (const auto& e : fs::directory_iterator(o.out)) {
       const auto n = e.path().filename().string();
-      if (n != "cases" && n != "samples") ours = false;
+      if (n != "cases" && n != "samples" && n != kSelectionRecord) ours = false;
     }
     if (!ours)
       throw std::invalid_argument("sweep output '" + o.out.string() +
                                   "' is a non-empty folder that holds no sweep (no plan.json); choose another --out");
   }
+  write_selection_record(o.out, o.selection, selected);  // before plan.json: a folder with a plan has its record
   write_file_atomic(plan_file, plan);
 }
 
@@ -229,9 +231,9 @@ void prepare_folder(const Preset& p, const SweepOptions& o) {
 SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& backend) {
   validate(p);
   if (o.out.empty()) throw std::invalid_argument("sweep: no output folder given");
-  prepare_folder(p, o);
+  const auto cases = select_cases(enumerate_cases(p), o.selection);
+  prepare_folder(p, o, cases);
   const auto t0 = Clock::now();
-  const auto cases = enumerate_cases(p);
 
   std::vector<CaseSpec> todo;
   std::set<std::string> samples_needed;
@@ -241,8 +243,9 @@ SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& back
     samples_needed.insert(c.sample_id());
   }
   if (!o.quiet)
-    std::fprintf(stderr, "[sweep] preset '%s': %zu cases (%zu finished earlier, %zu to run), %d at a time, backend %s\n",
-                 p.name.c_str(), cases.size(), cases.size() - todo.size(), todo.size(), p.jobs, backend.name().c_str());
+    std::fprintf(stderr, "[sweep] preset '%s'%s: %zu cases (%zu finished earlier, %zu to run), %d at a time, backend %s\n",
+                 p.name.c_str(), o.selection.all() ? "" : (", " + o.selection.describe()).c_str(), cases.size(),
+                 cases.size() - todo.size(), todo.size(), p.jobs, backend.name().c_str());
 
   // Samples: one per (state, psd), prepared once, written atomically, reused.
   std::vector<std::pair<const InitialState*, const SizeDistribution*>> prep;

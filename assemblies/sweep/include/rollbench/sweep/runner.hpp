@@ -7,6 +7,7 @@
 //   cases/<case id>/curve.csv     the case's curves (one row per output strain)
 //   cases/<case id>/snapshot.dump the final particle snapshot (LAMMPS text dump)
 //   cases/<case id>/result.json   written last: its existence marks the case finished
+//   shard.json                    a shard's selection of the plan's cases (shard.hpp); absent: all
 // A case is finished only when result.json exists; anything else in its folder is discarded and
 // recomputed on --resume. A case whose curves contain NaN/Inf (or whose solver run throws) is
 // finished with status "failed": its partial curves are kept and the sweep goes on.
@@ -21,6 +22,7 @@
 
 #include "rollbench/sweep/io.hpp"
 #include "rollbench/sweep/plan.hpp"
+#include "rollbench/sweep/shard.hpp"
 
 namespace rollbench::sweep {
 
@@ -80,6 +82,7 @@ struct SweepOptions {
   fs::path out;
   bool resume = false;
   bool quiet = false;
+  CaseSelection selection{};  // the plan's cases this run does (shard.hpp); default: all of them
 };
 
 // What happened to one case in this invocation.
@@ -98,8 +101,9 @@ struct SweepSummary {
   double wall_seconds = 0;
 };
 
-// Run (or resume) the sweep of `p` in options.out. Errors before any work: invalid plan, a
-// folder holding a different plan on --resume, a non-empty folder that is not a sweep.
+// Run (or resume) the sweep of `p` in options.out. Errors before any work: invalid plan, an
+// invalid selection, a folder holding a different plan or selection on --resume, a non-empty
+// folder that is not a sweep.
 // Without --resume, an earlier sweep's cases in the folder are removed first.
 SweepSummary run_sweep(const Preset& p, const SweepOptions& options, CaseBackend& backend);
 
