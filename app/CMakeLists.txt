@@ -3,3 +3,5 @@
 add_executable(rollbench main.cpp cmd_laws.cpp cmd_verify.cpp cmd_run.cpp cmd_sweep.cpp cmd_merge.cpp cmd_report.cpp cmd_bench.cpp)
 target_link_libraries(rollbench PRIVATE rollbench::laws rollbench_warnings CLI11::CLI11
   rollbench_verification rollbench_assemblies rollbench_sweep rollbench_benchreport)
+# `rollbench report` shows the committed decisive results (results/seed000/) of this source tree
+target_compile_definitions(rollbench PRIVATE ROLLBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

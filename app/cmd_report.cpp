@@ -55,6 +55,23 @@ std::vector<sweep::BatteryRecord> run_battery_into(const std::filesystem::path& 
 #endif
 }
 
+// The decisive run is hours of computing: `rollbench report` does not repeat it but shows the
+// committed one (results/seed000/, its RUN.md and verdict.md) after its own quick run, labelled.
+void append_committed_decision(const std::filesystem::path& report_md) {
+  const std::filesystem::path res = std::filesystem::path(ROLLBENCH_SOURCE_DIR) / "results" / "seed000";
+  std::string add = "\n# Committed results of the decisive preset (not recomputed by this run)\n\n";
+  if (!std::filesystem::exists(res / "verdict.md")) {
+    add += "No committed decisive results in `" + res.string() +
+           "` yet. Run `rollbench sweep --preset decisive --out results/seed000 --resume` (resumable; README).\n";
+  } else {
+    add += "From `results/seed000/` (the sweep folder of `rollbench sweep --preset decisive`), as committed; its "
+           "provenance (command, commits, dates, machine, wall time) is in `results/seed000/RUN.md`. Figures are relative "
+           "to that folder.\n\n";
+    add += sweep::read_file(res / "verdict.md");
+  }
+  sweep::write_file_atomic(report_md, sweep::read_file(report_md) + add);
+}
+
 }  // namespace
 
 void add_report_command(CLI::App& app) {
@@ -94,6 +111,7 @@ void add_report_command(CLI::App& app) {
     in.sweep_reused = summary.reused;
     const auto a = sweep::analyse_sweep(p, in.sweep_dir);
     const auto rows = sweep::write_report(a, in);
+    append_committed_decision(dir / "report.md");
     std::printf("report written to %s/report.md (battery %.0f s, sweep %.0f s: %d computed, %d reused, %d failed)\n",
                 out.c_str(), in.battery_wall_seconds, in.sweep_wall_seconds, summary.computed, summary.reused,
                 summary.failed);

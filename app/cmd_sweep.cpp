@@ -23,7 +23,7 @@ sweep::Preset sweep_preset(const std::string& preset, const std::vector<std::str
   } else {
     std::vector<std::string> kept;
     for (const auto& m : p.models)
-      if (RollingLaws::contains(m))
+      if (RollingLaws::contains(sweep::parse_model(m).law))
         kept.push_back(m);
       else
         std::fprintf(stderr, "[sweep] warning: model '%s' of preset '%s' is not in this build's law registry; skipped\n",
@@ -39,7 +39,7 @@ void add_sweep_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "shear-rate sweep of the rolling models (quick or paper preset)");
   static std::string preset = "quick", out = "sweep", shard, cases_file;
   static std::vector<std::string> models;
-  static bool resume = false, quiet = false, list_cases = false;
+  static bool resume = false, quiet = false, list_cases = false, tables_only = false;
   static int jobs = 0, emit_slurm = 0;
   cmd->add_option("--preset", preset,
                   "quick (minutes, 2D, 256 disks), decisive (seed 000's decision, ~5 core-hours), paper (quasi-static, "
@@ -51,6 +51,8 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--jobs", jobs, "cases run concurrently (default 2)");
   cmd->add_flag("--resume", resume, "continue an interrupted sweep: finished cases are kept, never recomputed");
   cmd->add_flag("--quiet", quiet, "no progress lines");
+  cmd->add_flag("--tables-only", tables_only,
+                "write the tables (and, with packings, the verdicts) of the cases finished so far in --out; compute nothing");
   auto* o_shard = cmd->add_option("--shard", shard,
                                   "K/N: run only shard K of N, the cases whose index i in --list-cases has i mod N = K-1 "
                                   "(merge the shard folders with `rollbench merge`)");
@@ -80,6 +82,22 @@ void add_sweep_command(CLI::App& app) {
       s.shards = emit_slurm;
       s.jobs = p.jobs;
       std::fputs(sweep::slurm_script(s, sweep::enumerate_cases(p).size()).c_str(), stdout);
+      return;
+    }
+    if (tables_only) {
+      // the tables of the cases finished so far, from the files (another process may be running
+      // the sweep in the folder: nothing is computed, no case file is touched)
+      if (!std::filesystem::exists(std::filesystem::path(out) / "plan.json") ||
+          sweep::read_file(std::filesystem::path(out) / "plan.json") != sweep::plan_json(p))
+        throw std::invalid_argument("--tables-only: '" + out + "' holds no sweep of this plan (plan.json differs or is missing)");
+      const auto a = sweep::analyse_sweep(p, out);
+      sweep::write_sweep_tables(a, out);
+      if (p.n_packings > 1) {
+        const auto rows = sweep::decide(a);
+        sweep::write_decision_tables(a, rows, out);
+        sweep::write_decision_report(a, rows, out);
+      }
+      std::printf("tables of the finished cases written to %s/\n", out.c_str());
       return;
     }
     if (list_cases) {

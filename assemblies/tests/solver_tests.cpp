@@ -333,6 +333,91 @@ TEST(AssembliesBookkeeping, EnergyLedgerWithSlipConvergesFirstOrder) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The stress servo holds σ_gg of a dense, dilating sample (issue 9; bands as the sweep's,
+// report.hpp: block means over the steady window within ±2 %, bin means of 0.02 strain through
+// the peak within ±5 %). The sample (frictionless preparation, φ ≈ 0.84) is sheared at I = 0.01
+// with μ = 0.4 and rolling resistance — it dilates by ε_v > 1 % — with the default
+// proportional–integral servo. The earlier proportional servo (τ_s = 10 t_k, no integral), run on
+// the same case, must leave the band: it lags a dilating sample by κ τ_s ψ γ̇.
+namespace {
+struct ServoBands {
+  double steady_dev = 0, peak_dev = 0, ev_end = 0;
+};
+ServoBands servo_bands(const CaseResult& r, double steady_from) {
+  ServoBands b;
+  auto mean_over = [&](double a0, double a1) {
+    double s = 0;
+    int n = 0;
+    for (const auto& row : r.rows)
+      if (row.strain > a0 + 1e-12 && row.strain <= a1 + 1e-12) s += row.normal_stress_g / row.normal_stress_target, ++n;
+    return n ? s / n : std::nan("");
+  };
+  const double end = r.rows.back().strain;
+  for (int k = 0; k < 3; ++k) {
+    const double w = (end - steady_from) / 3;
+    b.steady_dev = std::max(b.steady_dev, std::abs(mean_over(steady_from + k * w, steady_from + (k + 1) * w) - 1));
+  }
+  for (double a0 = 0; a0 < steady_from - 1e-12; a0 += 0.02) b.peak_dev = std::max(b.peak_dev, std::abs(mean_over(a0, a0 + 0.02) - 1));
+  b.ev_end = r.rows.back().volumetric_strain;
+  return b;
+}
+}  // namespace
+
+TEST(AssembliesServo, HoldsNormalStressOfDenseDilatingSample) {
+  auto c = test_case(Boundary::lees_edwards, "luding_spring");
+  c.inertial_number = 1e-2;
+  c.strain_end = 0.2;
+  c.output_interval = 0.002;
+  const CaseResult pi = run_case(sample_2d(), c);
+  ASSERT_EQ(pi.status, CaseStatus::ok) << pi.message;
+  const ServoBands b = servo_bands(pi, 0.1);
+  // the earlier servo: proportional only, τ_s = 10 sqrt(m̄/k_n)
+  double m_mean = 0;
+  for (std::size_t p = 0; p < sample_2d().size(); ++p)
+    m_mean += sample_2d().density[p] * M_PI * sample_2d().radius[p] * sample_2d().radius[p];
+  m_mean /= static_cast<double>(sample_2d().size());
+  auto cp = c;
+  cp.servo_integral = 0;
+  cp.servo_time = 10 * std::sqrt(m_mean / 1e3);
+  const ServoBands bp = servo_bands(run_case(sample_2d(), cp), 0.1);
+  std::printf("[servo] PI: steady %.2f %%, peak %.2f %%, eps_v %.4f | proportional 10 t_k: steady %.2f %%, peak %.2f %%\n",
+              100 * b.steady_dev, 100 * b.peak_dev, b.ev_end, 100 * bp.steady_dev, 100 * bp.peak_dev);
+  EXPECT_GT(b.ev_end, 0.01) << "the sample must dilate for the test to mean anything";
+  EXPECT_LE(b.steady_dev, 0.02);
+  EXPECT_LE(b.peak_dev, 0.05);
+  EXPECT_GT(std::max(bp.steady_dev / 0.02, bp.peak_dev / 0.05), 1.0) << "the proportional servo should have lagged";
+}
+
+// Net torques on the particles (M1) make the Love–Weber stress asymmetric: the shear stress the
+// boundary works against is σ_xg, and W_ext = ∫ γ̇ V (−σ_xg) dt must hold for it, not for σ_gx.
+TEST(AssembliesStress, AsymmetricStressOfModel1AndTheComponentTheBoundaryWorksAgainst) {
+  auto c = test_case(Boundary::lees_edwards, "spin_torque_total_force");
+  c.model.rolling_params = {{"mu_r", 0.3}};
+  c.control = Control::constant_volume;
+  c.strain_end = 0.05;
+  c.output_interval = 0.0005;
+  const CaseResult r = run_case(sample_2d(), c);
+  ASSERT_EQ(r.status, CaseStatus::ok) << r.message;
+  double asym = 0, scale = 0, w_xg = 0, w_gx = 0;
+  for (std::size_t k = 1; k < r.rows.size(); ++k) {
+    const auto& a = r.rows[k - 1];
+    const auto& b = r.rows[k];
+    asym = std::max(asym, std::abs(b.shear_stress - b.shear_stress_gx));
+    scale = std::max(scale, std::abs(b.shear_stress));
+    // the volume is constant; trapezoidal in time of γ̇ V τ
+    const double V = sample_2d().solid_volume() / b.volume_fraction;
+    w_xg += 0.5 * (a.shear_stress + b.shear_stress) * V * (b.strain - a.strain);
+    w_gx += 0.5 * (a.shear_stress_gx + b.shear_stress_gx) * V * (b.strain - a.strain);
+  }
+  const double W = r.rows.back().external_work - r.rows.front().external_work;
+  std::printf("[stress M1] max |tau_xg - tau_gx| %.3g of max |tau| %.3g; W_ext %.4g J, int tau_xg %.4g, int tau_gx %.4g\n",
+              asym, scale, W, w_xg, w_gx);
+  EXPECT_GT(asym, 0.05 * scale) << "M1's net torques should make the stress visibly asymmetric";
+  EXPECT_NEAR(w_xg, W, 0.03 * std::abs(W));
+  EXPECT_GT(std::abs(w_gx - W), 2 * std::abs(w_xg - W));
+}
+
+// ---------------------------------------------------------------------------------------------
 // Lees–Edwards images: (1) the cell-list neighbour search finds exactly the pairs a brute-force
 // minimum-image search with the LE offset finds, for random offsets; (2) a pair touching across
 // the g boundary gets the same force as the same pair moved into the interior with j's image

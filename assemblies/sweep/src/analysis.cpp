@@ -79,6 +79,11 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 double window_mean(const std::vector<double>& x, const std::vector<double>& y, double a, double b) {
   check_samples(x, y, "window_mean");
+  // a window end within round-off (1e-9 of the range) of the curve's end is the curve's end: the
+  // last strain of a run is a sum of per-step increments, equal to the planned end only to round-off
+  const double tol = 1e-9 * (std::abs(x.back() - x.front()) + 1e-300);
+  if (b > x.back() && b - x.back() <= tol) b = x.back();
+  if (a < x.front() && x.front() - a <= tol) a = x.front();
   if (!(a < b) || a < x.front() || b > x.back())
     throw std::invalid_argument("window_mean: window [" + std::to_string(a) + ", " + std::to_string(b) +
                                 "] is not inside the curve's strain range [" + std::to_string(x.front()) + ", " +

@@ -45,7 +45,8 @@ void write_curve_bands(const SweepAnalysis& a, const fs::path& plots, const std:
   const int nm = static_cast<int>(p.models.size());
   const int cols = std::min(nm, 4), rws = (nm + cols - 1) / cols;
   gp << "set terminal pngcairo size " << 360 * cols << "," << 300 * rws << "\n";
-  gp << "set output 'tau_over_p_" << psd << ".png'\nset datafile separator ','\n";
+  gp << "set output 'tau_over_p_" << psd << ".png'\nset datafile separator ','\nset termoption noenhanced\n"
+     << "set xtics " << p.strain_max / 5 << "\n";
   gp << "set multiplot layout " << rws << "," << cols << " title 'tau/P vs shear strain, " << psd
      << " PSD: mean and +-1 sd over packings, one line per rate'\n";
   gp << "set xlabel 'gamma'\nset ylabel 'tau/P'\nset key bottom right font ',8'\n";
@@ -97,6 +98,7 @@ void write_did_plot(const std::vector<DidRow>& rows, const fs::path& plots, cons
   write_file_atomic(plots / ("did_vs_" + ref + ".csv"), d.str());
   std::ostringstream gp;
   gp << "set terminal pngcairo size 1000,420\nset output 'did_vs_" << ref << ".png'\nset datafile separator ','\n"
+     << "set termoption noenhanced\n"
      << "set title 'DiD of tau/P (fastest - slowest rate, minus " << ref << "'\"'\"'s), +-2 SE over packings'\n"
      << "set ylabel 'DiD tau/P'\nset xtics rotate by -45 font ',8'\nset grid ytics\n"
      << "set arrow from graph 0, first " << kEquivalenceMargin << " to graph 1, first " << kEquivalenceMargin << " nohead dt 2\n"

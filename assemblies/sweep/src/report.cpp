@@ -130,7 +130,9 @@ SweepAnalysis analyse_sweep(const Preset& p, const fs::path& dir) {
       const double w = (g.back() - p.steady_from) / p.n_blocks;
       s.servo_steady_dev = 0;
       for (int k = 0; k < p.n_blocks; ++k)
-        s.servo_steady_dev = std::max(s.servo_steady_dev, std::abs(window_mean(g, sg, p.steady_from + k * w, p.steady_from + (k + 1) * w) - 1.0));
+        s.servo_steady_dev = std::max(
+            s.servo_steady_dev,
+            std::abs(window_mean(g, sg, p.steady_from + k * w, k + 1 == p.n_blocks ? g.back() : p.steady_from + (k + 1) * w) - 1.0));
       const int np = std::max(1, static_cast<int>(std::lround((p.steady_from - g.front()) / p.rdi_bin)));
       s.servo_peak_dev = 0;
       for (int k = 0; k < np; ++k) {
@@ -157,7 +159,8 @@ SweepAnalysis analyse_sweep(const Preset& p, const fs::path& dir) {
         const auto* cf = find_case(a, m, st.name, d.name, fast);
         const auto* ss = find_steady(a, m, st.name, d.name, slow);
         const auto* sf = find_steady(a, m, st.name, d.name, fast);
-        if (cs && cf && ss && sf && ss->usable && sf->usable) {
+        // a case whose servo left its bands is kept out of the verdicts (its stress was not held)
+        if (cs && cf && ss && sf && ss->usable && sf->usable && ss->servo_ok && sf->servo_ok) {
           const double hi = std::min({p.strain_max, cs->curve.back().gamma, cf->curve.back().gamma});
           const double lo = std::max(cs->curve.front().gamma, cf->curve.front().gamma);
           r.r = rate_dependence_index(column(cs->curve, &CurveRow::gamma), column(cs->curve, &CurveRow::tau_over_p),
@@ -551,6 +554,22 @@ std::vector<ModelRow> write_report(const SweepAnalysis& a, const ReportInputs& i
     r << "Steady state check: in " << drifting << " of " << usable << " cases tau/P drifts across the steady window "
       << "by more than two block standard deviations (stress_ratio_drift in steady_state.csv); there the \"steady\" "
       << "value is a window average of a still-evolving curve.\n\n";
+  }
+  {
+    int in_band = 0, usable = 0;
+    double worst_steady = 0, worst_peak = 0;
+    for (const auto& s : a.steady)
+      if (s.usable) {
+        ++usable;
+        in_band += s.servo_ok;
+        worst_steady = std::max(worst_steady, s.servo_steady_dev);
+        worst_peak = std::max(worst_peak, s.servo_peak_dev);
+      }
+    r << "Normal stress: the servo (proportional-integral, assemblies/src/driver.hpp) held σ_gg/σ_0 within ±"
+      << fixed(100 * kServoSteadyBand, 0) << " % (block means, steady window) and ±" << fixed(100 * kServoPeakBand, 0)
+      << " % (bin means through the peak) in " << in_band << " of " << usable << " cases; the largest deviations were "
+      << fixed(100 * worst_steady, 2) << " % and " << fixed(100 * worst_peak, 2)
+      << " % (cases.csv servo_*). Cases outside the bands are kept out of the rate verdicts.\n\n";
   }
   r << "## Seed 000's finding\n\n" << seed.text << "\n\n";
 

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -322,6 +323,8 @@ SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& back
     j["status"] = out.status;
     j["message"] = out.message;
     j["backend"] = backend.name();
+    // the source commit of the binary, when the caller states it (results/seed000/run.sh does)
+    if (const char* commit = std::getenv("ROLLBENCH_COMMIT")) j["rollbench_commit"] = commit;
     j["n_particles"] = out.n_particles;
     j["steps"] = out.steps;
     j["wall_seconds"] = out.wall_seconds;
