@@ -270,6 +270,13 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
       e.wall_vx[1] = 0.5 * gdot * e.L[G];
     }
     e.start();
+    // The ledger starts from the state after the first force evaluation: what that evaluation
+    // books is not work of the run. (A sample carries no contact history, so a history law
+    // meets its contacts fresh: Luding's elasto-plastic law puts every overlap on its virgin
+    // loading curve and books the plastic work of the whole existing overlap there — measured
+    // 0.19 of the ledger scale at row 0 before this reset.)
+    for (double& d : e.diss_total) d = 0.0;
+    e.ext_work = 0.0;
     rs.V0 = e.volume();
     double ke_t, ke_r;
     e.kinetic(ke_t, ke_r);

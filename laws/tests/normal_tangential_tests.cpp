@@ -207,7 +207,8 @@ TEST(TangentialSlider, StickSlipResetAndProjection) {
 // γ|v| > μ F_lim, the reset ξ = −(f + γ v)/k loads the spring AGAINST the motion: here
 // (k = 4e4 N/m, γ = 1 kg/s, v = 10 m/s, μ F_lim = 0.5 N, Δt = 1e-6 s, ξ_0 = 0) ξ jumps to
 // −(−0.5 + 10)/k = −2.375e-4 m, storing ½ k ξ² = 1.128e-3 J while the force does 5e-6 J of work:
-// the step's dissipated power is γ v² + ½k(|ξ_trial|² − |ξ|²)/Δt = 100 − 1126 W < 0. Not passive
+// the step's dissipated power (law.hpp's trapezoidal booking, ξ_old = 0, ξ_trial = vΔt) is
+// γ v² + ½k(ξ_old + ξ)·(ξ_trial − ξ)/Δt = 100 − 1176 W < 0. Not passive
 // in that regime (tangential, and every rolling/torsion slider with a dashpot); with γ = 0 it
 // cannot happen (the reset then only shortens the spring).
 TEST(TangentialSlider, FindingDashpotBeyondLimitChargesTheSpring) {
@@ -223,7 +224,7 @@ TEST(TangentialSlider, FindingDashpotBeyondLimitChargesTheSpring) {
   ASSERT_TRUE(out.slipping);
   const double xi = -(-0.5 + 10.0) / 4e4;
   EXPECT_NEAR(s.xi.x, xi, 1e-15);
-  const double expected_power = 1.0 * 100.0 + 0.5 * 4e4 * (1e-5 * 1e-5 - xi * xi) / 1e-6;
+  const double expected_power = 1.0 * 100.0 + 0.5 * 4e4 * (0.0 + xi) * (1e-5 - xi) / 1e-6;
   EXPECT_NEAR(out.power_dissipated, expected_power, 1e-9 * std::abs(expected_power));
   EXPECT_LT(out.power_dissipated, 0.0) << "measured: negative dissipation (energy created)";
   std::printf("[slider finding] dashpot beyond the limit: dissipated power %.4g W, stored %.4g J after one step\n",

@@ -69,6 +69,7 @@ class SyntheticBackend final : public rs::CaseBackend {
       r.tau_over_p = 0.3 * (1 - std::exp(-r.gamma / 0.01)) * (1 + a * std::log(c.inertial_number / p.inertial_numbers[0]));
       r.volumetric_strain = 0.05 * r.gamma;
       r.coordination = 3.5;
+      r.normal_stress_ratio = 1.0;  // a servo that holds σ_gg exactly
       if (c.model == nan_model && k == 5) r.tau_over_p = std::nan("");
       o.curve.push_back(r);
       progress(r.gamma);
@@ -180,19 +181,29 @@ TEST(SweepPlan, PresetsValidAndSpanTwentyInInertialNumber) {
 }
 
 TEST(SweepPlan, EqualMaximumTorqueAcrossModels) {
-  // M_max at an equal-radius contact, R_i = R̄, R* = R̄/2: every model's conversion must give
-  // μ_r R* F_n (plan.hpp); checked for the laws the registry has.
+  // The maximum torque each law itself reports (TorqueOutput::max_torque) at an equal-radius
+  // contact of the mean radius, with the sweep's converted parameters, must be μ_r R* F_n
+  // (plan.hpp): the law is evaluated, not its lever re-derived here.
   const auto p = rs::make_preset("quick");
-  const double R = 0.35e-3, F = 1.0, ref = p.mu_r * 0.5 * R * F;
+  const double R = 0.35e-3, k_n = 1e8, delta = 1e-8;
+  rollbench::Body bi{{0, 0, 0}, {}, {0, 0, 1.0}, R, 1e-3, 1e-10};
+  rollbench::Body bj{{-(2 * R - delta), 0, 0}, {}, {}, R, 1e-3, 1e-10};
+  const auto k = rollbench::make_kinematics(rollbench::sphere_sphere_geometry(bi, bj), bi, bj, 1e-7);
+  rollbench::NormalOutput fn;
+  fn.f = fn.f_elastic = fn.f_limit = k_n * delta;
+  fn.k_n = k_n;
+  const double ref = p.mu_r * k.R_star * fn.f;
   for (const auto& m : p.models) {
     if (!rollbench::RollingLaws::contains(m)) continue;
-    const auto q = rs::rolling_params(p, m, 1e8, R);
-    double mmax = std::nan("");
-    if (q.count("mu_r_len")) mmax = q.at("mu_r_len") * F;
-    else if (m == "spin_torque_total_force") mmax = q.at("mu_r") * R * F;
-    else if (q.count("mu_r_s")) mmax = q.at("mu_r_s") * 0.5 * R * F;
-    else if (q.count("mu_r")) mmax = q.at("mu_r") * 0.5 * R * F;
-    EXPECT_NEAR(mmax, ref, 1e-12 * ref) << m << ": reference " << ref;
+    const auto law = rollbench::RollingLaws::make(m, rs::rolling_params(p, m, k_n, R));
+    const double mmax = std::visit(
+        [&](const auto& l) {
+          typename std::decay_t<decltype(l)>::State st{};
+          return l.evaluate(k, fn, st).max_torque;
+        },
+        law);
+    // M1's lever is R_i = R (not a_i): equal to μ_r R* F to O(δ/R)
+    EXPECT_NEAR(mmax, ref, 1e-4 * ref) << m << ": reference " << ref;
   }
 }
 
