@@ -20,7 +20,8 @@ const std::vector<std::string>& protocol_names() {
   static const std::vector<std::string> names{
       "objectivity", "discrimination", "rate_kinematic", "rate_dynamic", "hysteresis", "normal_cycling",
       "swap",        "unit_scaling",   "lever_arm",      "ball_stop",    "ball_slide_roll", "viscous_decay",
-      "incline_hold", "chatter",       "convergence",    "energy"};
+      "incline_hold", "chatter",       "convergence",    "energy",
+      "hysteresis_ss", "energy_ss",    "incline_hold_ss", "chatter_ss", "free_pair_ss"};
   return names;
 }
 
@@ -37,12 +38,13 @@ std::string join(const std::vector<std::string>& v) {
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
   return s;
 }
-enum class Group { pair, cycle, ball, both };
+enum class Group { pair, cycle, ball, both, ss };
 Group group_of(const std::string& p) {
   if (p == "objectivity" || p == "discrimination" || p == "swap" || p == "unit_scaling" || p == "lever_arm")
     return Group::pair;
   if (p == "rate_kinematic" || p == "rate_dynamic" || p == "hysteresis" || p == "normal_cycling") return Group::cycle;
   if (p == "energy") return Group::both;
+  if (p.size() > 3 && p.compare(p.size() - 3, 3, "_ss") == 0) return Group::ss;
   return Group::ball;
 }
 }  // namespace
@@ -76,6 +78,7 @@ std::vector<VerdictRecord> run_battery(const BatteryOptions& options) {
             run_cycle_protocol(p, lc, cw, out);
             run_ball_protocol(p, lc, cw, out);
             break;
+          case Group::ss: run_ss_protocol(p, lc, cw, out); break;
         }
       } catch (const std::exception& e) {
         rec.add("protocol error", NAN, NAN, NAN, "", "fail", std::string("harness: ") + e.what(), true);
@@ -254,16 +257,20 @@ std::vector<std::string> write_battery_outputs(const std::vector<VerdictRecord>&
     written.push_back("(gnuplot not found: plots skipped, CSVs in " + curves + ")");
     return written;
   }
-  std::vector<std::string> hyst, rate, ball;
+  std::vector<std::string> hyst, rate, ball, hyst_ss, chatter_ss;
   for (const auto& e : fs::directory_iterator(curves)) {
     const std::string f = e.path().filename().string();
-    if (f.rfind("hysteresis_", 0) == 0) hyst.push_back(f);
+    if (f.rfind("hysteresis_ss_", 0) == 0) hyst_ss.push_back(f);
+    else if (f.rfind("chatter_ss_", 0) == 0) chatter_ss.push_back(f);
+    else if (f.rfind("hysteresis_", 0) == 0) hyst.push_back(f);
     else if (f.rfind("rate_kinematic_", 0) == 0 || f.rfind("rate_dynamic_", 0) == 0) rate.push_back(f);
     else if (f.rfind("ball_", 0) == 0) ball.push_back(f);
   }
   std::sort(hyst.begin(), hyst.end());
   std::sort(rate.begin(), rate.end());
   std::sort(ball.begin(), ball.end());
+  std::sort(hyst_ss.begin(), hyst_ss.end());
+  std::sort(chatter_ss.begin(), chatter_ss.end());
   auto title = [](std::string f) {
     f = f.substr(0, f.size() - 4);
     for (auto& ch : f)
@@ -283,6 +290,25 @@ std::vector<std::string> write_battery_outputs(const std::vector<VerdictRecord>&
        << " title 'cyclic rolling hysteresis: torque on i vs relative rotation (cycle 2)'\n";
     for (const auto& f : hyst)
       gp << "set title '" << title(f) << "'\nset xlabel 'theta (rad)'\nset ylabel 'M (N m)'\nplot '" << curves << "/" << f
+         << "' using 1:2 with lines lw 2\n";
+    gp << "unset multiplot\n";
+  }
+  if (!hyst_ss.empty()) {
+    const auto [r, cc] = grid(hyst_ss.size());
+    gp << "set output '" << out_dir << "/hysteresis_ss_loops.png'\nset multiplot layout " << r << "," << cc
+       << " title 'sphere-sphere rolling hysteresis: torque conjugate to theta_rel, (q_i w_i + q_j w_j)/(w_i - w_j), vs "
+          "theta_rel (cycle 2)'\n";
+    for (const auto& f : hyst_ss)
+      gp << "set title '" << title(f) << "'\nset xlabel 'theta_rel (rad)'\nset ylabel 'M (N m)'\nplot '" << curves << "/"
+         << f << "' using 1:2 with lines lw 2\n";
+    gp << "unset multiplot\n";
+  }
+  if (!chatter_ss.empty()) {
+    const auto [r, cc] = grid(chatter_ss.size());
+    gp << "set output '" << out_dir << "/chatter_ss.png'\nset multiplot layout " << r << "," << cc
+       << " title 'sphere launched rolling from the apex of a fixed sphere: contact angle psi vs t'\n";
+    for (const auto& f : chatter_ss)
+      gp << "set title '" << title(f) << "'\nset xlabel 't (s)'\nset ylabel 'psi (rad)'\nplot '" << curves << "/" << f
          << "' using 1:2 with lines lw 2\n";
     gp << "unset multiplot\n";
   }
@@ -319,6 +345,8 @@ std::vector<std::string> write_battery_outputs(const std::vector<VerdictRecord>&
   if (std::system(cmd.c_str()) == 0) {
     if (!hyst.empty()) written.push_back(out_dir + "/hysteresis_loops.png");
     if (!ball.empty()) written.push_back(out_dir + "/ball_on_plane.png");
+    if (!hyst_ss.empty()) written.push_back(out_dir + "/hysteresis_ss_loops.png");
+    if (!chatter_ss.empty()) written.push_back(out_dir + "/chatter_ss.png");
     for (const std::string kind : {"rate_kinematic", "rate_dynamic"})
       if (std::any_of(rate.begin(), rate.end(), [&](const std::string& f) { return f.rfind(kind + "_", 0) == 0; }))
         written.push_back(out_dir + "/" + kind + ".png");

@@ -155,6 +155,76 @@ struct Probe {
 };
 Probe probe_law(const LawCase& lc);
 
+// Residual motion of a body that should be at rest, measured at Δt and Δt/2 (verification.md B):
+// chatter of a law without a static state scales with Δt (RMS ratio ≈ 2); an elastic law without
+// a dashpot rocks about its static state with an amplitude independent of Δt (ratio ≈ 1) and
+// the window-mean position does not travel (a body rolling steadily drifts by ½ of its RMS speed
+// × the window, rocking by far less); a damped one comes to rest.
+enum class Rest { at_rest, elastic_rocking, chatter };
+// rms0, rms1: RMS spin at Δt and Δt/2 (rad/s); creep: drift of the window-mean position between
+// the window's halves at Δt (m); travel: RMS spin × lever × window, what a steady roll would drift (m).
+inline Rest classify_rest(double rms0, double rms1, double creep, double travel, double rms_tol, double creep_tol) {
+  if (rms0 <= rms_tol && creep <= creep_tol) return Rest::at_rest;
+  const double q = rms1 > 0 ? rms0 / rms1 : NAN;
+  if (std::isfinite(q) && std::abs(q - 1.0) <= 0.1 && creep <= 0.1 * travel) return Rest::elastic_rocking;
+  return Rest::chatter;
+}
+inline const char* rest_name(Rest r) {
+  return r == Rest::at_rest           ? "comes to rest"
+         : r == Rest::elastic_rocking ? "rocks elastically about a static state (no dashpot; amplitude independent of Δt)"
+                                      : "chatters or creeps (Δt-dependent)";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sphere–sphere closed forms (protocols_ss.cpp). A pair of spheres at a fixed overlap, and a
+// relative rolling rotation θ_rel about an axis ⊥ n imposed with a given split between the two
+// spins. What a law does then follows from its equations (laws.md §4, the law's header) and
+// from how the motion splits θ_rel; the battery derives it here, by hand, from the law's
+// parameters, and the protocols compare the measurement with it.
+struct PairPoint {
+  double R_i = 0, R_j = 0;  // radii, m
+  double delta = 0;         // overlap, m
+  double F_n = 0;           // total normal force, N
+  double F_el = 0;          // elastic normal force, N
+  double F_lim = 0;         // F_n^lim, N
+  double k_n = 0;           // tangent normal stiffness, N/m
+  double a_i() const { return R_i - 0.5 * delta; }
+  double a_j() const { return R_j - 0.5 * delta; }
+  double R_star() const { return a_i() * a_j() / (a_i() + a_j()); }
+};
+// How a motion splits the relative rotation rate ω_rel (axis ⊥ n) between the bodies and what
+// the rolling velocities of laws.md §3 are, in units of Luding's |v_r^L| = R* |ω_rel|.
+struct PairMotion {
+  std::string name;   // "gears", "i spins", "i rolls round j"
+  double s_i = 1;     // |ω_i|/|ω_rel|
+  double s_j = 0;     // |ω_j|/|ω_rel| (ω_j opposite to ω_i when both are non-zero)
+  double kappa_kb = 1;  // |v_r^KB|/|v_r^L| (v_r^KB parallel to v_r^L)
+  double kappa_cp = 1;  // |v_r^CP|/|v_r^L|
+};
+// gears: centres fixed, the contact does not slide (a_i ω_i + a_j ω_j = 0)
+PairMotion motion_gears(const PairPoint& p);
+// i spins about its centre, j held, centres fixed: the contact slides, v_t = −a_i ω_i × n
+PairMotion motion_i_spins(const PairPoint& p);
+// i rolls without sliding round a fixed j (j neither moves nor spins)
+PairMotion motion_i_rolls_round_j(const PairPoint& p);
+
+struct PairLawForm {
+  Response response = Response::unknown;
+  double M_conj = NAN;    // torque conjugate to θ_rel at the limit, power/|ω_rel|, N·m
+  double theta_y = NAN;   // elastic relative rotation from unloaded to the limit, rad
+  double theta_y0 = NAN;  // the same for a spring driven by v_r^L (the amplitude basis θ_a = 5 θ_y0), rad
+  double c_conj = NAN;    // viscous: power/|ω_rel|², N·m·s/rad
+  double M_i_cap = NAN;   // the largest |torque on i| (what holds i on a support), N·m
+  double k_i = NAN;       // stick stiffness of the torque on i against θ_rel, N·m/rad
+  double k_slip = 0;      // stick response of |q_i| to a tangential (sliding) displacement of the contact, N·m/m
+  std::string form;       // the closed form in words
+  // Work done on the law per cycle of a triangle wave θ_rel ∈ [−θ_a, θ_a] at |θ̇| = rate.
+  double loop_work(double theta_a, double rate) const;
+};
+PairLawForm pair_law_form(const LawCase& lc, const PairPoint& p, const PairMotion& m);
+// A law parameter by name: the table's value, else the registry default (NaN if the law has none).
+double law_param(const LawCase& lc, const std::string& name);
+
 // A protocol's collected records; `add` fills the common fields.
 struct Recorder {
   const LawCase* lc = nullptr;
@@ -210,5 +280,7 @@ void run_cycle_protocol(const std::string& protocol, const LawCase& lc, const Cu
 void run_ball_protocol(const std::string& protocol, const LawCase& lc, const CurveWriter& cw,
                        std::vector<VerdictRecord>& out);  // ball_stop, ball_slide_roll, viscous_decay, incline_hold, chatter, convergence
 void run_kinematics_table(const CurveWriter& cw, std::vector<VerdictRecord>& out);  // A2 reference table
+void run_ss_protocol(const std::string& protocol, const LawCase& lc, const CurveWriter& cw,
+                     std::vector<VerdictRecord>& out);  // hysteresis_ss, energy_ss, incline_hold_ss, chatter_ss, free_pair_ss
 
 }  // namespace rollbench::verification

@@ -38,8 +38,13 @@ using Exp = std::map<std::string, std::string>;
 // the response depends on rate and Δt); static state → incline_hold, chatter; loop → hysteresis.
 // verification.md A5/C add for every law: no energy created (normal_cycling, energy), and A6/A7
 // identical torques on a swap and exact unit scaling.
+// The sphere–sphere variants (protocols_ss.cpp) carry the same columns: hysteresis_ss the loop,
+// energy_ss no energy created, incline_hold_ss and chatter_ss the static state, free_pair_ss
+// objectivity and the static state together (a free pair must end turning rigidly, at rest
+// relative to itself).
 Exp common() {
-  return {{"normal_cycling", "pass"}, {"energy", "pass"}, {"swap", "pass"}, {"unit_scaling", "pass"}};
+  return {{"normal_cycling", "pass"}, {"energy", "pass"}, {"swap", "pass"}, {"unit_scaling", "pass"},
+          {"energy_ss", "pass"}};
 }
 Exp with(Exp e, const Exp& more) {
   for (const auto& [k, v] : more) e[k] = v;
@@ -47,16 +52,21 @@ Exp with(Exp e, const Exp& more) {
 }
 const Exp spin_torque = with(common(), {{"objectivity", "fail"}, {"rate_kinematic", "pass"}, {"rate_dynamic", "fail"},
                                         {"hysteresis", "pass"}, {"incline_hold", "fail"}, {"chatter", "fail"},
-                                        {"ball_stop", "pass"}, {"ball_slide_roll", "pass"}});
+                                        {"ball_stop", "pass"}, {"ball_slide_roll", "pass"}, {"hysteresis_ss", "pass"},
+                                        {"incline_hold_ss", "fail"}, {"chatter_ss", "fail"}, {"free_pair_ss", "fail"}});
 const Exp constant_torque = with(common(), {{"objectivity", "pass"}, {"rate_kinematic", "pass"}, {"rate_dynamic", "fail"},
                                             {"hysteresis", "pass"}, {"incline_hold", "fail"}, {"chatter", "fail"},
-                                            {"ball_stop", "pass"}, {"ball_slide_roll", "pass"}});
+                                            {"ball_stop", "pass"}, {"ball_slide_roll", "pass"}, {"hysteresis_ss", "pass"},
+                                            {"incline_hold_ss", "fail"}, {"chatter_ss", "fail"}, {"free_pair_ss", "fail"}});
 const Exp spring = with(common(), {{"objectivity", "pass"}, {"rate_kinematic", "pass"}, {"rate_dynamic", "pass"},
-                                   {"hysteresis", "pass"}, {"incline_hold", "pass"}, {"chatter", "pass"}});
-const Exp spring_equal_radii = with(spring, {{"objectivity", "fail"}});
+                                   {"hysteresis", "pass"}, {"incline_hold", "pass"}, {"chatter", "pass"},
+                                   {"hysteresis_ss", "pass"}, {"incline_hold_ss", "pass"}, {"chatter_ss", "pass"},
+                                   {"free_pair_ss", "pass"}});
+const Exp spring_equal_radii = with(spring, {{"objectivity", "fail"}, {"free_pair_ss", "fail"}});
 const Exp viscous = with(common(), {{"objectivity", "fail"}, {"rate_kinematic", "fail"}, {"rate_dynamic", "fail"},
                                     {"hysteresis", "pass"}, {"incline_hold", "fail"}, {"ball_stop", "fail"},
-                                    {"viscous_decay", "pass"}});
+                                    {"viscous_decay", "pass"}, {"hysteresis_ss", "pass"}, {"incline_hold_ss", "fail"},
+                                    {"chatter_ss", "fail"}, {"free_pair_ss", "fail"}});
 
 std::vector<LawSetup> make_table() {
   const double k_r = matched_k_r();
@@ -172,6 +182,134 @@ Probe probe_law(const LawCase& lc) {
   else
     pr.theta_y = r.theta_ref();
   return pr;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sphere–sphere closed forms. Kinematics of the three motions (laws.md §1, §3), with ω_rel = w e
+// (e ⊥ n), centres fixed unless stated, ṅ = 0:
+//   gears: ω_i = a_j/(a_i + a_j) w e, ω_j = −a_i/(a_i + a_j) w e (v_t = 0);
+//     v_r^L = R* w e×n; v_r^KB = ½(a_i ω_i − a_j ω_j)×n = v_r^L; v_r^CP = (a_i ω_i − a_j ω_j)×n = 2 v_r^L.
+//   i spins, j held: ω_i = w e, ω_j = 0 (v_t = −a_i w e×n);
+//     v_r^KB = ½ a_i w e×n = a_i/(2R*) v_r^L = (a_i + a_j)/(2 a_j) v_r^L; v_r^CP = a_i/R* v_r^L.
+//   i rolls round a fixed j: ω_i = w e, i's centre on the circle of radius a_i + a_j, v_t = 0;
+//     ṅ = a_i w/(a_i + a_j) e×n, v_r^KB = ½[a_i w − (a_i − a_j) a_i w/(a_i + a_j)] e×n = v_r^L;
+//     v_r^CP = a_i w e×n = (a_i + a_j)/a_j v_r^L.
+PairMotion motion_gears(const PairPoint& p) {
+  const double ai = p.a_i(), aj = p.a_j();
+  return {"gears", aj / (ai + aj), ai / (ai + aj), 1.0, 2.0};
+}
+PairMotion motion_i_spins(const PairPoint& p) {
+  const double ai = p.a_i(), aj = p.a_j();
+  return {"i spins", 1.0, 0.0, (ai + aj) / (2.0 * aj), (ai + aj) / aj};
+}
+PairMotion motion_i_rolls_round_j(const PairPoint& p) {
+  const double ai = p.a_i(), aj = p.a_j();
+  return {"i rolls round j", 1.0, 0.0, 1.0, (ai + aj) / aj};
+}
+
+double law_param(const LawCase& lc, const std::string& name) {
+  if (auto it = lc.params().find(name); it != lc.params().end()) return it->second;
+  const auto descr = lc.kind == LawKind::rolling ? RollingLaws::params_of(lc.name) : TwistingLaws::params_of(lc.name);
+  for (const auto& d : descr)
+    if (d.name == name) return d.default_value;
+  return NAN;
+}
+
+double PairLawForm::loop_work(double theta_a, double rate) const {
+  switch (response) {
+    case Response::free: return 0.0;
+    case Response::constant_torque: return 4.0 * M_conj * theta_a;
+    case Response::viscous: return 4.0 * c_conj * rate * theta_a;
+    case Response::capped_viscous: return 4.0 * std::min(M_conj, c_conj * rate) * theta_a;
+    case Response::elastic_plastic: return 4.0 * M_conj * std::max(0.0, theta_a - theta_y);
+    default: return NAN;
+  }
+}
+
+// Each law's response to the motion, from its equations (laws.md §4 and its header). A spring–
+// slider on a velocity v_r = κ v_r^L with torque q_i = R* n × f_r: stick stiffness κ k_r R*² on
+// θ_rel, limit μ_r R* F_lim, so θ_y = θ_y0/κ with θ_y0 = μ_r F_lim/(k_r R*); its work per cycle
+// 4 μ_r R* F_lim (θ_a − θ_y0/κ) (the power q_i·ω_rel = f_r·v_r^L).
+PairLawForm pair_law_form(const LawCase& lc, const PairPoint& p, const PairMotion& m) {
+  PairLawForm f;
+  if (lc.kind != LawKind::rolling) return f;
+  const std::string& n = lc.name;
+  const double Rs = p.R_star(), F = std::abs(p.F_n), Fel = std::abs(p.F_el), Fl = p.F_lim;
+  // the matched springs' yield rotation at this pair: the amplitude basis of laws without one
+  const double theta_ref = Fl / (2.25 * p.k_n * ref().mu_r * Rs);
+  f.theta_y0 = theta_ref;
+  if (n == "none") {
+    f.response = Response::free;
+    f.M_conj = f.M_i_cap = 0.0;
+    f.form = "0 (no resistance)";
+  } else if (n == "spin_torque_total_force") {
+    // q_i = −μ_r R_i |F_n| ω̂_i, q_j = −μ_r R_j |F_n| ω̂_j: power μ_r |F_n| (R_i |ω_i| + R_j |ω_j|)
+    const double mu = law_param(lc, "mu_r");
+    f.response = Response::constant_torque;
+    f.M_conj = mu * F * (p.R_i * m.s_i + p.R_j * m.s_j);
+    f.M_i_cap = mu * p.R_i * F;
+    f.form = "4 μ_r |F_n| (R_i s_i + R_j s_j) θ_a";
+  } else if (n == "spin_torque_elastic_force") {
+    // q = −μ'_r |F_n^el| ω̂ on each body: power μ'_r |F_n^el| (|ω_i| + |ω_j|)
+    const double len = law_param(lc, "mu_r_len");
+    f.response = Response::constant_torque;
+    f.M_conj = len * Fel * (m.s_i + m.s_j);
+    f.M_i_cap = len * Fel;
+    f.form = "4 μ'_r |F_n^el| (s_i + s_j) θ_a";
+  } else if (n == "relative_constant_torque") {
+    const double len = law_param(lc, "mu_r_len");
+    f.response = Response::constant_torque;
+    f.M_conj = f.M_i_cap = len * (law_param(lc, "use_elastic_force") != 0.0 ? Fel : F);
+    f.form = "4 μ'_r |F_n| θ_a";
+  } else if (n == "constant_directional_torque") {
+    f.response = Response::constant_torque;
+    f.M_conj = f.M_i_cap = law_param(lc, "mu_r") * Rs * F;
+    f.form = "4 μ_r R* |F_n| θ_a";
+  } else if (n == "viscous_torque") {
+    // q_i = −μ_r R* |F_n| (a_i ω_i − a_j ω_j)_t: power μ_r R* |F_n| (a_i s_i + a_j s_j) w² = μ_r R*² |F_n| κ_CP w²
+    f.response = Response::viscous;
+    f.c_conj = law_param(lc, "mu_r") * Rs * Rs * F * m.kappa_cp;
+    f.M_i_cap = INFINITY;
+    f.form = "4 μ_r R*² |F_n| κ_CP θ̇ θ_a";
+  } else if (n == "capped_viscous_torque") {
+    f.response = Response::capped_viscous;
+    f.M_conj = f.M_i_cap = law_param(lc, "mu_r") * Rs * F;
+    f.c_conj = law_param(lc, "eta_v");
+    f.form = "4 min(μ_r R* |F_n|, η_v θ̇) θ_a";
+  } else if (n == "luding_spring" || n == "kuhn_bagi_spring" || n == "contact_point_spring") {
+    const double k = law_param(lc, "k_r"), mu_s = law_param(lc, "mu_r_s"), mu_d = law_param(lc, "mu_r_d");
+    if (mu_s != mu_d || law_param(lc, "gamma_r") != 0.0) return f;  // closed form for μ_s = μ_d, no dashpot
+    const double kappa = n == "luding_spring" ? 1.0 : n == "kuhn_bagi_spring" ? m.kappa_kb : m.kappa_cp;
+    f.response = Response::elastic_plastic;
+    f.theta_y0 = mu_s * Fl / (k * Rs);
+    f.theta_y = f.theta_y0 / kappa;
+    // q_i = R* n × f_r (the law's header, all three): limit μ_r R* F_lim, work f_r·v_r^L
+    f.M_conj = f.M_i_cap = mu_d * Rs * Fl;
+    f.k_i = kappa * k * Rs * Rs;
+    // v_r^KB = v_r^L + (a_j − a_i)/(2(a_i + a_j)) v_t (laws.md §3): a sliding displacement u of the
+    // contact loads the Kuhn–Bagi spring by (a_j − a_i)/(2(a_i + a_j)) u, |q_i| by k_r R* times that
+    if (n == "kuhn_bagi_spring") f.k_slip = k * Rs * (p.a_j() - p.a_i()) / (2.0 * (p.a_i() + p.a_j()));
+    f.form = "4 μ_r R* F_lim (θ_a − θ_y0/κ), κ = " + fmt(kappa, 4);
+  } else if (n == "epsd") {
+    if (law_param(lc, "eta_r") != 0.0) return f;
+    const double mu = law_param(lc, "mu_r");
+    const double k = law_param(lc, "c") * p.k_n * mu * mu * Rs * Rs;
+    f.response = Response::elastic_plastic;
+    f.M_conj = f.M_i_cap = mu * Rs * (law_param(lc, "use_elastic_force") != 0.0 ? Fel : F);
+    f.theta_y0 = f.theta_y = f.M_conj / k;
+    f.k_i = k;
+    f.form = "4 μ_r R* |F_n| (θ_a − θ_y), k_r = c k_n μ_r² R*²";
+  } else if (n == "iwashita_oda") {
+    // r = 2 R_i R_j/(R_i + R_j) (undeformed radii), N = max(F_n^el, 0)
+    const double r = 2.0 * p.R_i * p.R_j / (p.R_i + p.R_j), N = std::max(p.F_el, 0.0);
+    const double alpha = law_param(lc, "alpha"), Jn = law_param(lc, "J_n");
+    f.response = Response::elastic_plastic;
+    f.M_conj = f.M_i_cap = alpha * r * N;
+    f.k_i = 2.0 * r * N * Jn;
+    f.theta_y0 = f.theta_y = alpha / (2.0 * Jn);
+    f.form = "4 α r N (θ_a − α/(2 J_n)), r = 2 R_i R_j/(R_i + R_j)";
+  }
+  return f;
 }
 
 std::string fmt(double v, int digits) {

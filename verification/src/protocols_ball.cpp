@@ -146,9 +146,7 @@ void viscous_decay(const LawCase& lc, Recorder& rec) {
   }
 }
 
-// Residual motion of a ball that should be at rest, measured at Δt and Δt/2: chatter of a law
-// without a static state scales with Δt (ratio ≈ 2); an elastic law without a dashpot rocks about
-// its static state with an amplitude independent of Δt (ratio ≈ 1); a damped one comes to rest.
+// Residual motion of a ball that should be at rest, at Δt and Δt/2 (classify_rest, internal.hpp).
 struct Residual {
   double rms[2] = {NAN, NAN};   // RMS spin over the window, rad/s, at Δt and Δt/2
   double creep[2] = {NAN, NAN}; // drift of the window-mean position between the window's halves, m
@@ -157,19 +155,8 @@ struct Residual {
   double R = 0;                 // m
   double ratio() const { return rms[1] > 0 ? rms[0] / rms[1] : NAN; }
 };
-enum class Rest { at_rest, elastic_rocking, chatter };
 Rest classify(const Residual& r, double rms_tol, double creep_tol) {
-  if (r.rms[0] <= rms_tol && r.creep[0] <= creep_tol) return Rest::at_rest;
-  const double q = r.ratio();
-  // rocking about a fixed state: Δt-independent, and the window-mean position does not travel
-  // (a ball rolling steadily drifts by ½ of its RMS speed × window; rocking by far less)
-  const bool stays = r.creep[0] <= 0.1 * r.rms[0] * r.R * r.window;
-  if (std::isfinite(q) && std::abs(q - 1.0) <= 0.1 && stays) return Rest::elastic_rocking;
-  return Rest::chatter;
-}
-const char* rest_name(Rest r) {
-  return r == Rest::at_rest ? "comes to rest" : r == Rest::elastic_rocking ? "rocks elastically about a static state (no dashpot; amplitude independent of Δt)"
-                                                                        : "chatters or creeps (Δt-dependent)";
+  return classify_rest(r.rms[0], r.rms[1], r.creep[0], r.rms[0] * r.R * r.window, rms_tol, creep_tol);
 }
 // Runs `c` at Δt and Δt/2 and measures the residual motion over [t0, t1].
 Residual residual(const LawCase& lc, BallConfig c, double t0, double t1) {
