@@ -7,7 +7,7 @@ target_link_libraries(rollbench_verification PUBLIC rollbench_singlecontact PRIV
   rollbench_warnings)
 
 if(BUILD_TESTING)
-  add_executable(verification_tests tests/verification_tests.cpp)
+  add_executable(verification_tests tests/verification_tests.cpp tests/sphere_sphere_tests.cpp)
   target_include_directories(verification_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(verification_tests PRIVATE rollbench_verification rollbench_warnings GTest::gtest_main)
   include(GoogleTest)

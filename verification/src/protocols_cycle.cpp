@@ -360,6 +360,10 @@ void normal_cycling(const LawCase& lc, const Probe& pr, Recorder& rec) {
       const double W = loop_work(run, Nc, Nc * cycles) / (cycles - 1);
       const double thr = loop_throughput(run, Nc, Nc * cycles) / (cycles - 1);
       const double rel = thr > 0 ? W / thr : 0.0;
+      rec.add("closed-cycle work/throughput, normal law " + nname + (phase > 0 ? ", + phase" : ", − phase"), rel, NAN,
+              NAN, "-", "info",
+              "work on the law per cycle " + fmt(W, 4) + " J over throughput " + fmt(thr, 4) +
+                  " J (cycles 2-4); 0 for a conservative spring, 1 for a purely dissipative torque, < 0: energy created");
       if (rel < law_worst) law_worst = rel;
       if (rel < worst_rel) {
         worst_rel = rel;

@@ -232,7 +232,6 @@ void hysteresis_ss(const LawCase& lc, const CurveWriter& cw, Recorder& rec) {
 struct CycleLedger {
   double W = 0, dE = 0, D = 0, thr = 0;
   double defect() const { return W - dE - D; }
-  double scale() const { return std::max({thr, std::abs(D), std::abs(dE)}); }
 };
 CycleLedger cycle_ledger(const MoveRun& r, long k0, long k1) {
   CycleLedger c;
@@ -247,7 +246,7 @@ void energy_ss(const LawCase& lc, Recorder& rec) {
   const double Tq = 10.0;
   const int cycles = 3;
   double worst_d0 = 0, worst_pass = INFINITY;
-  std::string where_d0, parts;
+  std::string where_d0;
   for (const PairGeom& g : geometries()) {
     const PairPoint p = point_at(g, ref().delta0());
     for (Move mv : {Move::gears, Move::i_spins, Move::i_slides_round_j}) {
@@ -266,26 +265,33 @@ void energy_ss(const LawCase& lc, Recorder& rec) {
         });
         c[h] = cycle_ledger(run, 5 * Nq, 9 * Nq);
       }
-      const double s = std::max({c[0].scale(), c[1].scale(), 1e-12 * ref().M_ref() * theta_a});
-      const double d1 = c[0].defect() / s, d2 = c[1].defect() / s;
+      // the defect relative to the work the torques did on the law per cycle, or, where they did none
+      // (pure sliding), to what the law reports as dissipated and stored
+      const double floor = 1e-12 * ref().M_ref() * theta_a;
+      auto scale = [&](const CycleLedger& x) {
+        return std::abs(x.W) > floor ? std::abs(x.W) : std::max({std::abs(x.D), std::abs(x.dE), floor});
+      };
+      const double d1 = c[0].defect() / scale(c[0]), d2 = c[1].defect() / scale(c[1]);
       // Richardson: a first-order defect (the slider's ½k|Δu|² per step) extrapolates to 0
       const double d0 = 2.0 * d2 - d1;
       const std::string what = g.label + ", " + move_name(mv);
-      parts += " " + what + ": " + fmt(d1, 3) + " → " + fmt(d0, 3) + " (W " + fmt(c[1].W, 3) + " J, D " + fmt(c[1].D, 3) +
-               " J);";
+      rec.add("rolling-channel ledger (W - ΔE - D)/W per cycle, " + what, d2, NAN, NAN, "-", "info",
+              "N_q = 2000; at N_q = 1000: " + fmt(d1, 4) + "; extrapolated to Δθ → 0: " + fmt(d0, 4) + "; W = " +
+                  fmt(c[1].W, 4) + " J, D = " + fmt(c[1].D, 4) + " J, ΔE = " + fmt(c[1].dE, 3) + " J" +
+                  (std::abs(c[1].W) > floor ? "" : " (no work done on the law: relative to D)"));
       if (std::abs(d0) > std::abs(worst_d0)) {
         worst_d0 = d0;
         where_d0 = what;
       }
-      worst_pass = std::min(worst_pass, c[1].W / s);
+      worst_pass = std::min(worst_pass, c[1].W / std::max(c[1].thr, floor));
     }
   }
   const double tol = 1e-3;
-  rec.add("rolling-channel ledger (W - ΔE - D)/throughput per cycle, extrapolated to Δθ → 0", worst_d0, 0.0,
-          std::abs(worst_d0), "-", pass_fail(std::abs(worst_d0) <= tol),
+  rec.add("rolling-channel ledger (W - ΔE - D)/W per cycle, extrapolated to Δθ → 0, worst of the six motions", worst_d0,
+          0.0, std::abs(worst_d0), "-", pass_fail(std::abs(worst_d0) <= tol),
           "W = work of both rolling torques, E and D as the law reports them; cycle 2 of 3 at N_q = 1000 and 2000 "
           "steps per quarter, Richardson 2 d(2000) − d(1000); tol 1e-3 (a first-order defect extrapolates to 0, a "
-          "defect of the law does not); worst: " + where_d0 + ". Per motion, d(1000) → extrapolated:" + parts,
+          "defect of the law does not); worst: " + (where_d0.empty() ? std::string("none") : where_d0),
           true);
   rec.add("closed-cycle work on the law/throughput, pair cycles (passivity)", worst_pass, 0.0, worst_pass, "-",
           pass_fail(worst_pass >= -1e-9), "must be ≥ 0 (a passive law); min over the six motions at N_q = 2000");
@@ -531,6 +537,8 @@ void incline_hold_ss(const LawCase& lc, Recorder& rec) {
                 fmt(rms[1], 3) + " at Δt/2; contact angle drift " + fmt(drift, 3) + " rad; rolling-torque sign changes " +
                 fmt(sign_rate, 3) + " /s; tan ψ at rest " + fmt(std::tan(psi_mean), 4) + " (target " + fmt(tan_t, 4) +
                 "); at rest: spin ≤ 1e-4 rad/s, drift ≤ 1e-8 m");
+    rec.add("RMS spin ratio Δt : Δt/2, static state at ½ tan ψ_h, " + g.label, rms[0] / rms[1], NAN, NAN, "-", "info",
+            "≈ 2: chatter proportional to Δt (no static state); ≈ 1: elastic rocking or rest, independent of Δt");
     if (elastic && held) {
       const double e = std::abs(th_mean - theta_s) / theta_s;
       rec.add("static rotation at tan ψ = ½ tan ψ_h, " + g.label, th_mean, theta_s, e, "rad", pass_fail(e <= 5e-3),
@@ -689,6 +697,8 @@ void chatter_ss(const LawCase& lc, const CurveWriter& cw, Recorder& rec) {
                 " /s (at Δt/2: " + fmt(run[1].w.sign_rate(), 3) + " /s); contact-angle drift between the window's "
                 "halves " + fmt(w.drift(), 3) + " rad (at Δt/2: " + fmt(run[1].w.drift(), 3) + " rad); rests at tan ψ = " +
                 fmt(std::tan(w.psi()), 4));
+    rec.add("RMS spin ratio Δt : Δt/2 after the stop, " + g.label, w.rms() / run[1].w.rms(), NAN, NAN, "-", "info",
+            "≈ 2: chatter proportional to Δt (no static state); ≈ 1: elastic rocking or rest, independent of Δt");
     rec.add("rolling-torque sign changes per second after the stop, " + g.label, w.sign_rate(), 0.0, w.sign_rate(), "1/s",
             pass_fail(w.sign_changes == 0),
             "a static state holds the torque at one sign (i rests off the apex); chatter flips it step by step");
@@ -802,6 +812,8 @@ void free_pair_ss(const LawCase& lc, const CurveWriter& cw, Recorder& rec) {
                 " rad/s, follower load " + fmt(P, 4) + " N",
             first);
     first = false;
+    rec.add("relative spin RMS ratio Δt : Δt/2, free pair, " + what, rms[0] / rms[1], NAN, NAN, "-", "info",
+            "≈ 2: chatter proportional to Δt (no static state); ≈ 1: rocking, rest or steady rolling, independent of Δt");
     rec.add("angular momentum max |L - L0|/L0, free pair, " + what, L_err, 0.0, L_err, "-", pass_fail(L_ok),
             "tol 1e-9 (round-off over " + fmt(T / dt, 3) + " steps; symplectic Euler conserves L exactly when the "
             "contact's moments balance)");

@@ -15,46 +15,13 @@
 #include "rollbench/singlecontact/ball_on_plane.hpp"
 #include "rollbench/singlecontact/reference_ode.hpp"
 #include "rollbench/verification/battery.hpp"
+#include "test_support.hpp"
 
 using namespace rollbench;
 using namespace rollbench::verification;
 using namespace rollbench::singlecontact;
+using namespace rollbench::verification::testing;
 
-namespace {
-
-std::vector<VerdictRecord> battery(std::vector<std::string> laws, std::vector<std::string> protocols) {
-  BatteryOptions o;
-  o.laws = std::move(laws);
-  o.protocols = std::move(protocols);
-  return run_battery(o);
-}
-
-const VerdictRecord& find(const std::vector<VerdictRecord>& rs, const std::string& law, const std::string& protocol,
-                          const std::string& figure_start, const std::string& kind = "rolling") {
-  for (const auto& r : rs)
-    if (r.law == law && r.kind == kind && r.protocol == protocol && r.figure.rfind(figure_start, 0) == 0) return r;
-  throw std::runtime_error("no record " + law + "/" + protocol + "/" + figure_start);
-}
-
-std::string describe(const VerdictRecord& r) {
-  return r.law + " / " + r.protocol + " / " + r.figure + ": value " + fmt(r.value, 8) + ", reference " +
-         fmt(r.reference, 8) + ", error " + fmt(r.error, 3) + " (" + r.verdict + "; " + r.note + ")";
-}
-
-// The worst verdict of a law's records in a protocol.
-std::string cell(const std::vector<VerdictRecord>& rs, const std::string& law, const std::string& protocol,
-                 const std::string& kind = "rolling") {
-  std::string v;
-  for (const auto& r : rs)
-    if (r.law == law && r.kind == kind && r.protocol == protocol) {
-      if (r.verdict == "fail") return "fail";
-      if (r.verdict == "pass") v = "pass";
-      if (v.empty()) v = r.verdict;
-    }
-  return v;
-}
-
-}  // namespace
 
 // A1: a pair in rigid rotation (equal and 1:3 spheres and disks, axis ⊥ n and along n, one full
 // turn of 4000 steps) gets no torque from an objective law. Error model: round-off of the
@@ -229,23 +196,112 @@ TEST(BallOnPlane, WorkedExampleReproduced) {
   EXPECT_NEAR(b.x_stop, 0.71356, 5e-3 * 0.71356) << "rolling start stop distance";
 }
 
-// A5/C: no law may create energy over a closed cycle. Physics fixes it for laws whose torque is
-// a conservative spring with fixed stiffness or purely dissipative (assert pass); for every law
-// the battery must report a measured creation as fail (normal-load cycling; tolerance 1e-6 of
-// the cycle's work throughput, the trapezoid error of a spring with δ-dependent lever arm).
-TEST(Energy, NoLawCreatesEnergyOrTheBatteryReportsIt) {
-  const auto rs = battery({}, {"normal_cycling"});
-  int checked = 0;
-  for (const auto& r : rs) {
-    if (r.protocol != "normal_cycling" || !r.headline || !std::isfinite(r.value)) continue;
-    ++checked;
-    EXPECT_EQ(r.verdict, r.value >= -1e-6 ? "pass" : "fail") << describe(r);
+// A5: normal-load cycling on the wall, θ = 0.2 θ_y sin Ωt with δ = δ0 (1 ± ½ sin 2Ωt), every normal
+// law, both phases (the battery's normal_cycling protocol, its per-normal-law records). Physics:
+// - a Luding-type pseudo-force spring (ξ̇ = v_r, torque R* n × f_r with f_r = −k ξ, k fixed) is
+//   conservative however R* changes with δ: the torque's work is ∮ k ξ·dξ = 0. Well inside its
+//   elastic range its closed-cycle work is zero to the trapezoid rule's first-order error, which
+//   for a lever arm swinging by ΔR*/R* = δ0/R ≈ 1e-3 over N = 4000 steps per cycle is ≲
+//   (ΔR*/R*) π/N ≈ 8e-7 of the throughput: |W|/throughput ≤ 1e-6 (two-sided: it neither creates
+//   nor dissipates);
+// - a constant torque against the spin (M1–M3, Ai model A, constant twist) dissipates all the
+//   work done on it: W/throughput = 1, to the steps where the spin reverses (≤ 1e-6).
+TEST(Energy, NormalLoadCyclingPseudoForceSpringsConserveConstantTorquesDissipate) {
+  const std::vector<std::string> springs{"luding_spring", "kuhn_bagi_spring", "contact_point_spring", "luding_torsion"};
+  const std::vector<std::string> torques{"spin_torque_total_force", "spin_torque_elastic_force", "relative_constant_torque",
+                                         "constant_directional_torque", "constant_twist_torque"};
+  std::vector<std::string> laws = springs;
+  laws.insert(laws.end(), torques.begin(), torques.end());
+  const auto rs = battery(laws, {"normal_cycling"});
+  auto per_normal_law = [&](const std::string& law) {
+    std::vector<const VerdictRecord*> out;
+    for (const auto& r : rs)
+      if (r.law == law && r.protocol == "normal_cycling" && r.figure.rfind("closed-cycle work/throughput, normal law", 0) == 0)
+        out.push_back(&r);
+    return out;
+  };
+  for (const auto& law : springs) {
+    const auto recs = per_normal_law(law);
+    ASSERT_EQ(recs.size(), 2 * NormalLaws::names().size()) << law;
+    for (const auto* r : recs) EXPECT_LE(std::abs(r->value), 1e-6) << "conservative spring: " << describe(*r);
   }
-  EXPECT_GE(checked, 15);
-  for (const std::string law : {"none", "constant_directional_torque", "relative_constant_torque",
-                                "spin_torque_total_force", "luding_spring"})
-    EXPECT_EQ(cell(rs, law, "normal_cycling"), "pass") << describe(find(rs, law, "normal_cycling", "min closed"));
+  for (const auto& law : torques) {
+    const auto recs = per_normal_law(law);
+    ASSERT_EQ(recs.size(), 2 * NormalLaws::names().size()) << law;
+    for (const auto* r : recs) {
+      EXPECT_GE(r->value, 1.0 - 1e-6) << "purely dissipative: " << describe(*r);
+      EXPECT_LE(r->value, 1.0 + 1e-12) << describe(*r);
+    }
+  }
 }
+
+namespace {
+// The wall contact of verification.md A5 driven through θ(t) = θ1 sin 2πt about `axis` (e_y:
+// rolling without slip, n = e_z: twisting) with δ(t) = δ0 (1 + ½ phase sin 4πt), 4 cycles of 4000
+// steps. Returns the work done on the rolling or twisting law over cycles 2–4 from its torques
+// (trapezoidal), and the stiffness-path prediction over the same steps, from k(δ), the law's
+// angular stiffness as its definition gives it:
+//   incremental spring M += −k Δθ (EPSD, Iwashita–Oda): W = +∮ (θ²/2) dk;
+//   total spring M = −k θ (Marshall):                    W = −∮ (θ²/2) dk
+// (integrate W = −∮ M dθ by parts; θ and M are periodic because k has twice θ's frequency).
+struct StiffnessPathWork {
+  double W = 0, predicted = 0;
+};
+template <class Model, class K>
+StiffnessPathWork stiffness_path_work(const Model& model, bool twisting, double theta1, double phase, K&& k_of_delta,
+                                      bool incremental) {
+  const Reference& r = ref();
+  PairConfig cfg;
+  cfg.j_is_wall = true;
+  PairDriver d(model, cfg);
+  const long Nc = 4000;
+  const int cycles = 4;
+  const double dt = 1.0 / Nc;
+  const double R = r.R, d0 = r.delta0();
+  auto theta = [&](double t) { return theta1 * std::sin(2 * std::numbers::pi * t); };
+  auto delta = [&](double t) { return d0 * (1 + 0.5 * phase * std::sin(4 * std::numbers::pi * t)); };
+  Body i = make_sphere({0, 0, R - delta(0)}, R, r.rho);
+  const Body wall = make_wall();
+  auto torque = [&](const PairSample& s) { return twisting ? s.twist_i.z : s.roll_i.y; };
+  PairSample s = d.step(i, wall, 0, dt);
+  double M_prev = torque(s), th_prev = 0, k_prev = k_of_delta(delta(0));
+  StiffnessPathWork out;
+  for (long k = 1; k <= Nc * cycles; ++k) {
+    const double t = k * dt, th = theta(t), de = delta(t);
+    const double w = (th - th_prev) / dt;
+    if (twisting) {
+      i.w = {0, 0, w};
+      i.x = {0, 0, R - de};
+      i.v = {0, 0, -(de - delta(t - dt)) / dt};
+    } else {
+      i.w = {0, w, 0};
+      i.x = {i.x.x + (R - de) * (th - th_prev), 0, R - de};
+      i.v = {(R - de) * w, 0, -(de - delta(t - dt)) / dt};
+    }
+    s = d.step(i, wall, t, dt);
+    const double kk = k_of_delta(de);
+    if (k > Nc) {
+      out.W -= 0.5 * (M_prev + torque(s)) * (th - th_prev);
+      out.predicted += (incremental ? 0.5 : -0.5) * th * th * (kk - k_prev);
+    }
+    M_prev = torque(s);
+    th_prev = th;
+    k_prev = kk;
+  }
+  return out;
+}
+HertzMindlin reference_hertz() {
+  // (4/3) E* sqrt(R δ0) δ0 = m g with E* = E/(2(1 − ν²)), no dashpot
+  const Reference& r = ref();
+  HertzMindlin::Params hp;
+  const double Es = 3 * r.F_n() / (4 * std::sqrt(r.R * r.delta0()) * r.delta0());
+  hp.E = 2 * Es * (1 - 0.09);
+  hp.nu = 0.3;
+  hp.e = 1.0;
+  return HertzMindlin(hp);
+}
+double hertz_Es() { return 3 * ref().F_n() / (4 * std::sqrt(ref().R * ref().delta0()) * ref().delta0()); }
+}  // namespace
 
 // C: the ledger closes for the reference runs within its error model (pair: the slider reset's
 // ½k|Δu|², tolerance Δθ/θ_y; ball: first-order convergence under Δt halving), and the true
@@ -392,63 +448,85 @@ TEST(BallOnPlane, ViscousDecayTimeConstant) {
   EXPECT_EQ(r.verdict, "pass") << describe(r);
 }
 
-// A5, the known suspect: EPSD's incremental spring M += −k_r Δθ with k_r = c k_n μ_r² R*² taken
-// from Hertz's overlap-dependent k_n. For any incremental spring, the work done on it over a
-// closed cycle is W = ∮ (θ²/2) dk_r (integrate −∮ M dθ by parts twice), so when the load makes
-// k_r high while |θ| grows and low while it shrinks, W < 0: the contact returns more energy than
-// it took. The test drives θ = θ1 sin Ωt, δ = δ0 (1 + ½ sin 2Ωt) on the wall, measures W from the
-// torques and checks it against ∮ (θ²/2) dk_r computed from the stiffness path alone (2 %:
-// trapezoidal sums at 4000 steps per cycle), and that the battery reports this law as creating
-// energy. A finding, not a tolerance to widen.
-TEST(Energy, EpsdWithHertzCreatesTheEnergyItsStiffnessPathPredicts) {
-  using Model = ContactModel<HertzMindlin, TangentialSpringDashpotSlider, Epsd, NoTwisting>;
+// A5, the laws that create energy under normal-load cycling, and by how much: each one's closed-
+// cycle work must equal the stiffness-path work of its own definition (stiffness_path_work), a
+// figure computed from k(δ) alone, never from the torques:
+//   EPSD with Hertz: M += −k_r Δθ, k_r = c k_n μ_r² R*², k_n = 2 E* sqrt(R δ), R* = R − δ;
+//   EPSD with the linear law: k_n fixed, but R*² = (R − δ)² still swings (the −0.08 % of README);
+//   Iwashita–Oda, linear and Hertz: M += −K_r Δθ, K_r = 2 r N J_n, r = 2R (wall), N = F_n^el(δ);
+//   Marshall: M = −k θ_tw, k = ½ k_t a², a² = R* δ.
+// θ1 = 0.2 θ_y at the reference load (θ_y of each law: M_m/k_r, α/(2 J_n), (4/3) μ_t F/(k_t a)):
+// small enough to stay elastic at the lowest load, so that no slip dissipation hides the creation.
+// The phase with the stiffness high while |θ| grows (+ for the incremental laws, − for Marshall)
+// returns more energy than it took: W < 0. The measured work (trapezoidal in θ) and the prediction
+// (a sum over the same steps) differ at second order, (2π/N)² ≈ 2.5e-6 at N = 4000 steps per
+// cycle: tolerance 1e-4 of the prediction. Findings, not tolerances to widen.
+TEST(Energy, LoadDependentSpringsCreateTheEnergyTheirStiffnessPathPredicts) {
   const Reference& r = ref();
-  HertzMindlin::Params hp;
-  const double Es = 3 * r.F_n() / (4 * std::sqrt(r.R * r.delta0()) * r.delta0());
-  hp.E = 2 * Es * (1 - 0.09);
-  hp.nu = 0.3;
-  hp.e = 1.0;
-  Epsd::Params ep;
-  ep.mu_r = 0.1;
-  ep.c = 2.25;
-  const Model model{HertzMindlin(hp), make_tangential(ContactChoice{}), Epsd(ep), NoTwisting{}};
-  PairConfig cfg;
-  cfg.j_is_wall = true;
-  PairDriver d(model, cfg);
-  const long Nc = 4000;
-  const int cycles = 4;
-  const double dt = 1.0 / Nc;
-  const double R = r.R, d0 = r.delta0();
-  // θ1 well inside the elastic range at the lowest load (Hertz M_m ∝ δ^1.5)
-  const double k0 = 2.25 * hp.E / (2 * (1 - 0.09)) * 2 * std::sqrt(R * d0) * 0.01 * R * R;
-  const double theta1 = 0.2 * (0.1 * R * r.F_n()) / k0;
-  auto theta = [&](double t) { return theta1 * std::sin(2 * std::numbers::pi * t); };
-  auto delta = [&](double t) { return d0 * (1 + 0.5 * std::sin(4 * std::numbers::pi * t)); };
-  Body i = make_sphere({0, 0, R - delta(0)}, R, r.rho);
-  const Body wall = make_wall();
-  PairSample s = d.step(i, wall, 0, dt);
-  double M_prev = s.roll_i.y, th_prev = 0, W = 0, W_pred = 0, k_prev = NAN;
-  for (long k = 1; k <= Nc * cycles; ++k) {
-    const double t = k * dt, th = theta(t), de = delta(t);
-    i.w = {0, (th - th_prev) / dt, 0};
-    i.x = {i.x.x + (R - de) * (th - th_prev), 0, R - de};
-    i.v = {(R - de) * i.w.y, 0, -(de - delta(t - dt)) / dt};
-    s = d.step(i, wall, t, dt);
-    // stiffness at this step from the Hertz tangent stiffness S_n = 2 E* sqrt(R δ), R* = R − δ
-    const double S_n = 2 * (hp.E / (2 * (1 - 0.09))) * std::sqrt(R * de);
-    const double kr = 2.25 * S_n * 0.01 * (R - de) * (R - de);
-    if (k > Nc) {
-      W -= 0.5 * (M_prev + s.roll_i.y) * (th - th_prev);
-      W_pred += 0.5 * (th * th) * (kr - k_prev);
-    }
-    M_prev = s.roll_i.y;
-    th_prev = th;
-    k_prev = kr;
+  const double R = r.R;
+  const double Es = hertz_Es();
+  auto kn_hertz = [&](double de) { return 2 * Es * std::sqrt(R * de); };
+  auto F_hertz = [&](double de) { return 4.0 / 3.0 * Es * std::sqrt(R * de) * de; };
+  const auto tang = make_tangential(ContactChoice{});
+  const auto linear = make_normal(ContactChoice{});
+  auto check = [&](const char* what, const StiffnessPathWork& a, const StiffnessPathWork& b, double created_phase_W) {
+    std::printf("%s: W = %.6g J (+ phase), %.6g J (− phase); predictions %.6g, %.6g J\n", what, a.W, b.W, a.predicted,
+                b.predicted);
+    EXPECT_NEAR(a.W, a.predicted, 1e-4 * std::abs(a.predicted)) << what << " + phase";
+    EXPECT_NEAR(b.W, b.predicted, 1e-4 * std::abs(b.predicted)) << what << " − phase";
+    EXPECT_LT(created_phase_W, 0.0) << what << ": energy created in the phase with the stiffness high while |θ| grows";
+  };
+  {
+    Epsd::Params ep;
+    ep.mu_r = 0.1;
+    ep.c = 2.25;
+    using M = ContactModel<HertzMindlin, TangentialSpringDashpotSlider, Epsd, NoTwisting>;
+    const M model{reference_hertz(), tang, Epsd(ep), NoTwisting{}};
+    auto k = [&](double de) { return 2.25 * kn_hertz(de) * 0.01 * (R - de) * (R - de); };
+    const double theta1 = 0.2 * (0.1 * R * r.F_n()) / k(r.delta0());
+    const auto a = stiffness_path_work(model, false, theta1, 1.0, k, true);
+    const auto b = stiffness_path_work(model, false, theta1, -1.0, k, true);
+    check("EPSD + Hertz", a, b, a.W);
+    using ML = ContactModel<LinearSpringDashpot, TangentialSpringDashpotSlider, Epsd, NoTwisting>;
+    const ML lmodel{linear, tang, Epsd(ep), NoTwisting{}};
+    auto kl = [&](double de) { return 2.25 * r.k_n * 0.01 * (R - de) * (R - de); };
+    const double th1 = 0.2 * (0.1 * R * r.F_n()) / kl(r.delta0());
+    const auto c = stiffness_path_work(lmodel, false, th1, 1.0, kl, true);
+    const auto d = stiffness_path_work(lmodel, false, th1, -1.0, kl, true);
+    // R*² swings the other way to k_n: the + phase loads at the low stiffness here
+    check("EPSD + linear (R*² only)", c, d, d.W);
   }
-  std::printf("EPSD + Hertz, 3 closed cycles: W = %.6g J, prediction %.6g J (difference %.3g)\n", W, W_pred,
-              (W - W_pred) / W_pred);
-  EXPECT_LT(W, 0.0) << "closed-cycle work on EPSD with Hertz, J";
-  EXPECT_NEAR(W, W_pred, 2e-2 * std::abs(W_pred)) << "measured W " << W << " J, ∮(θ²/2)dk_r " << W_pred << " J";
-  const auto rs = battery({"epsd"}, {"normal_cycling"});
-  EXPECT_EQ(cell(rs, "epsd", "normal_cycling"), "fail");
+  {
+    IwashitaOda::Params ip;
+    ip.alpha = 0.05;
+    ip.J_n = 0.5;
+    const double theta1 = 0.2 * ip.alpha / (2 * ip.J_n);
+    using ML = ContactModel<LinearSpringDashpot, TangentialSpringDashpotSlider, IwashitaOda, NoTwisting>;
+    const ML lmodel{linear, tang, IwashitaOda(ip), NoTwisting{}};
+    auto kl = [&](double de) { return 2 * (2 * R) * (r.k_n * de) * ip.J_n; };
+    const auto a = stiffness_path_work(lmodel, false, theta1, 1.0, kl, true);
+    const auto b = stiffness_path_work(lmodel, false, theta1, -1.0, kl, true);
+    check("Iwashita-Oda + linear", a, b, a.W);
+    using MH = ContactModel<HertzMindlin, TangentialSpringDashpotSlider, IwashitaOda, NoTwisting>;
+    const MH hmodel{reference_hertz(), tang, IwashitaOda(ip), NoTwisting{}};
+    auto kh = [&](double de) { return 2 * (2 * R) * F_hertz(de) * ip.J_n; };
+    const auto c = stiffness_path_work(hmodel, false, theta1, 1.0, kh, true);
+    const auto d = stiffness_path_work(hmodel, false, theta1, -1.0, kh, true);
+    check("Iwashita-Oda + Hertz", c, d, c.W);
+  }
+  {
+    MarshallTwist::Params mp;
+    mp.k_t = r.k_t();
+    mp.mu_t = r.mu;
+    using ML = ContactModel<LinearSpringDashpot, TangentialSpringDashpotSlider, NoRolling, MarshallTwist>;
+    const ML lmodel{linear, tang, NoRolling{}, MarshallTwist(mp)};
+    auto kl = [&](double de) { return 0.5 * mp.k_t * (R - de) * de; };
+    const double d0 = r.delta0();
+    const double a0 = std::sqrt((R - d0) * d0);
+    const double theta1 = 0.2 * (2.0 / 3.0 * mp.mu_t * a0 * r.F_n()) / kl(d0);
+    const auto a = stiffness_path_work(lmodel, true, theta1, 1.0, kl, false);
+    const auto b = stiffness_path_work(lmodel, true, theta1, -1.0, kl, false);
+    // a total spring creates in the other phase: high stiffness while |θ| shrinks gives back more
+    check("Marshall + linear", a, b, b.W);
+  }
 }
