@@ -227,9 +227,10 @@ double PairLawForm::loop_work(double theta_a, double rate) const {
 }
 
 // Each law's response to the motion, from its equations (laws.md §4 and its header). A spring–
-// slider on a velocity v_r = κ v_r^L with torque q_i = R* n × f_r: stick stiffness κ k_r R*² on
-// θ_rel, limit μ_r R* F_lim, so θ_y = θ_y0/κ with θ_y0 = μ_r F_lim/(k_r R*); its work per cycle
-// 4 μ_r R* F_lim (θ_a − θ_y0/κ) (the power q_i·ω_rel = f_r·v_r^L).
+// slider on a velocity v_r = κ v_r^L: its elongation is ξ = κ R* θ_rel, it yields at θ_y = θ_y0/κ
+// with θ_y0 = μ_r F_lim/(k_r R*), and its work per cycle is the power of its torques integrated:
+// with q_i = R* n × f_r = −q_j (M4, M5) the power is f_r·v_r^L, 4 μ_r R* F_lim (θ_a − θ_y0/κ); with
+// the contact-point levers q_i = a_i n × f_r, q_j = −a_j n × f_r it is f_r·v_r^CP, κ times that.
 PairLawForm pair_law_form(const LawCase& lc, const PairPoint& p, const PairMotion& m) {
   PairLawForm f;
   if (lc.kind != LawKind::rolling) return f;
@@ -283,13 +284,23 @@ PairLawForm pair_law_form(const LawCase& lc, const PairPoint& p, const PairMotio
     f.response = Response::elastic_plastic;
     f.theta_y0 = mu_s * Fl / (k * Rs);
     f.theta_y = f.theta_y0 / kappa;
-    // q_i = R* n × f_r (the law's header, all three): limit μ_r R* F_lim, work f_r·v_r^L
-    f.M_conj = f.M_i_cap = mu_d * Rs * Fl;
-    f.k_i = kappa * k * Rs * Rs;
+    if (n == "contact_point_spring") {
+      // the header of rolling_spring.hpp: q_i = a_i n × f_r, q_j = −a_j n × f_r, power f_r·v_r^CP
+      // = κ R* |f_r| |ω_rel|: limit μ_r a_i F_lim on i, conjugate torque κ μ_r R* F_lim; the spring
+      // ξ = κ R* θ_rel loads the torque on i at a_i k_r κ R*
+      f.M_conj = kappa * mu_d * Rs * Fl;
+      f.M_i_cap = mu_d * p.a_i() * Fl;
+      f.k_i = p.a_i() * k * kappa * Rs;
+      f.form = "4 κ μ_r R* F_lim (θ_a − θ_y0/κ), κ = " + fmt(kappa, 4);
+    } else {
+      // q_i = R* n × f_r, q_j = −q_i (the header): limit μ_r R* F_lim, power f_r·v_r^L
+      f.M_conj = f.M_i_cap = mu_d * Rs * Fl;
+      f.k_i = kappa * k * Rs * Rs;
+      f.form = "4 μ_r R* F_lim (θ_a − θ_y0/κ), κ = " + fmt(kappa, 4);
+    }
     // v_r^KB = v_r^L + (a_j − a_i)/(2(a_i + a_j)) v_t (laws.md §3): a sliding displacement u of the
     // contact loads the Kuhn–Bagi spring by (a_j − a_i)/(2(a_i + a_j)) u, |q_i| by k_r R* times that
     if (n == "kuhn_bagi_spring") f.k_slip = k * Rs * (p.a_j() - p.a_i()) / (2.0 * (p.a_i() + p.a_j()));
-    f.form = "4 μ_r R* F_lim (θ_a − θ_y0/κ), κ = " + fmt(kappa, 4);
   } else if (n == "epsd") {
     if (law_param(lc, "eta_r") != 0.0) return f;
     const double mu = law_param(lc, "mu_r");

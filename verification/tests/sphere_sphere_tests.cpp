@@ -57,8 +57,10 @@ Split split(const Geo& g, const std::string& motion) {
 //   M3    4 μ'_r F θ_a                       (relative spin, a friction length)
 //   Ai A  4 μ_r R* F θ_a
 //   M5, EPSD 4 μ_r R* F (θ_a − θ_y0);   Iwashita–Oda 4 α r F (θ_a − α/(2 J_n)), r = 2R_iR_j/(R_i+R_j)
-//   M4, contact point: a spring driven by v = κ v^L with the torque R* n × f_r (the header of
-//   rolling_spring.hpp): stiffer or softer against θ_rel by κ, same limit: 4 μ_r R* F (θ_a − θ_y0/κ)
+//   M4: a spring driven by v^KB = κ v^L with the torque R* n × f_r: stiffer or softer against θ_rel
+//   by κ, same limit: 4 μ_r R* F (θ_a − θ_y0/κ);
+//   contact point: driven by v^CP = κ v^L, torques a_i n × f_r and −a_j n × f_r (the header of
+//   rolling_spring.hpp), whose power is f_r·v^CP: κ times M4's, 4 κ μ_r R* F (θ_a − θ_y0/κ)
 // with θ_y0 = μ_r F/(k_r R*) (= M_m/k_r for EPSD). Tolerance 5e-4 relative: a constant torque loses
 // the work of one step at each of the two reversals per cycle, 2/(4 N_q) = 2.5e-4; a spring's
 // corners are exact to the slip onset within a step (measured ≤ 1e-7).
@@ -82,7 +84,7 @@ TEST(SphereSphere, HysteresisLoopWorkFollowsEachLawsLeverArmAndRollingVelocity) 
           {"constant_directional_torque", 4 * kMuR * Rs * F * th_a},
           {"luding_spring", 4 * kMuR * Rs * F * (th_a - th_y0)},
           {"kuhn_bagi_spring", 4 * kMuR * Rs * F * (th_a - th_y0 / sp.k_kb)},
-          {"contact_point_spring", 4 * kMuR * Rs * F * (th_a - th_y0 / sp.k_cp)},
+          {"contact_point_spring", 4 * sp.k_cp * kMuR * Rs * F * (th_a - th_y0 / sp.k_cp)},
           {"epsd", 4 * kMuR * Rs * F * (th_a - th_y0)},
           {"iwashita_oda", 4 * 0.05 * r_io * F * (5 * th_io - th_io)}};
       for (const auto& [law, W] : expect) {
@@ -96,23 +98,20 @@ TEST(SphereSphere, HysteresisLoopWorkFollowsEachLawsLeverArmAndRollingVelocity) 
 // (b) The rolling channel's ledger per cycle, W − ΔE − D, relative to the work W the torques did
 // (where they did none, to the dissipation D the law reports). The laws whose torque works on the
 // velocity that drives their spring (or that have no spring) close it, to first order in Δθ
-// (the slider's ½k|Δu|² per step): extrapolated to Δθ → 0 within 1e-5, the (Δθ/θ_y)² ≈ 6e-6 left by
-// Richardson. A spring driven by v = κ v^L with the torque R* n × f_r does the work f_r·v^L
-// (q_i·ω_i + q_j·ω_j) but reports the dissipation of its own slider, κ times that: the defect is
-// (1 − κ) of the work, in closed form:
-//   contact point (its header: torque R* n × f_r): κ = 2 for equal spheres and in gears, κ = 4/3
-//   for a spinning 1:3 i: −1 and −1/3;
-//   Kuhn–Bagi: κ = 1 unless the contact slides: 1:3 with i spinning κ = 2/3, +1/3; 1:3 with i
-//   sliding round j without spin: no torque work at all, every joule it reports dissipated is one
-//   no torque put in: −1 (relative to D).
+// (if at all: the slider's booking is trapezoidal): extrapolated to Δθ → 0 within 1e-5, the
+// (Δθ/θ_y)² ≈ 6e-6 left by Richardson; the contact-point spring among them, its torques a_i n × f_r,
+// −a_j n × f_r working on v^CP, the velocity that drives it. Kuhn–Bagi's torque R* n × f_r does the
+// work f_r·v^L while its slider, driven by v^KB = κ v^L, reports κ times that as dissipated: the
+// defect is (1 − κ) of the work. κ = 1 unless the contact slides: 1:3 with i spinning κ = 2/3,
+// +1/3; 1:3 with i sliding round j without spin: no torque work at all, every joule it reports
+// dissipated is one no torque put in: −1 (relative to D).
 // Tolerance 1e-2 on these at N_q = 2000 (their first-order part is 5e-3).
 TEST(SphereSphere, RollingLedgerClosesOnlyWhereTheTorqueWorksOnTheSpringsVelocity) {
-  const std::vector<std::string> closing{"luding_spring", "epsd", "iwashita_oda", "constant_directional_torque",
-                                         "spin_torque_total_force", "spin_torque_elastic_force",
-                                         "relative_constant_torque"};
+  const std::vector<std::string> closing{"luding_spring", "contact_point_spring", "epsd", "iwashita_oda",
+                                         "constant_directional_torque", "spin_torque_total_force",
+                                         "spin_torque_elastic_force", "relative_constant_torque"};
   std::vector<std::string> laws = closing;
   laws.push_back("kuhn_bagi_spring");
-  laws.push_back("contact_point_spring");
   const auto rs = battery(laws, {"energy_ss"});
   for (const auto& law : closing) {
     const auto& r = find(rs, law, "energy_ss", "rolling-channel ledger (W - ΔE - D)/W per cycle, extrapolated");
@@ -121,12 +120,6 @@ TEST(SphereSphere, RollingLedgerClosesOnlyWhereTheTorqueWorksOnTheSpringsVelocit
     EXPECT_GE(p.value, -1e-9) << "passive: " << describe(p);
   }
   const std::string fig = "rolling-channel ledger (W - ΔE - D)/W per cycle, ";
-  const std::map<std::string, double> cp{{"equal, gears", -1.0}, {"equal, i spins", -1.0}, {"1:3, gears", -1.0},
-                                         {"1:3, i spins", 1.0 - 4.0 / 3.0}};
-  for (const auto& [what, d] : cp) {
-    const auto& r = find(rs, "contact_point_spring", "energy_ss", fig + what);
-    EXPECT_NEAR(r.value, d, 1e-2) << "1 − κ_CP, " << what << ": " << describe(r);
-  }
   const std::map<std::string, double> kb{{"equal, gears", 0.0}, {"equal, i spins", 0.0}, {"1:3, gears", 0.0},
                                          {"1:3, i spins", 1.0 - 2.0 / 3.0}, {"1:3, i slides round j", -1.0}};
   for (const auto& [what, d] : kb) {
@@ -145,11 +138,12 @@ TEST(SphereSphere, RollingLedgerClosesOnlyWhereTheTorqueWorksOnTheSpringsVelocit
 // (ψ the contact normal's angle to the vertical), so i holds while tan ψ ≤ M_i,max/(a_i N). The
 // largest angle held, against that closed form (1 %):
 //   M1 μ_r R_i/a_i, M2 and M3 μ'_r/a_i (≈ μ_r, as on a wall, whatever j);
-//   Ai A, M5, M4, contact point (torque R* n × f_r), EPSD: μ_r R*/a_i (μ_r/2 equal, 3μ_r/4 at 1:3);
+//   contact point (torque a_i n × f_r on i): μ_r, as on a wall;
+//   Ai A, M5, M4, EPSD: μ_r R*/a_i (μ_r/2 equal, 3μ_r/4 at 1:3);
 //   Iwashita–Oda α r/a_i; viscous: 0 (its torque vanishes at rest: it holds nowhere).
 // Below it (tan ψ = ½ tan ψ_h) a spring law comes to rest at the static rotation
 // θ_s = (a_i m g sin ψ − k_slip ξ_t)/k_i with the stick stiffness of its torque on i when i rolls
-// round j (M5 k_r R*², contact point κ k_r R*² with κ = (a_i + a_j)/a_j, EPSD c k_n μ_r² R*²,
+// round j (M5 k_r R*², contact point a_i k_r κ R* = k_r a_i² with κ = (a_i + a_j)/a_j, EPSD c k_n μ_r² R*²,
 // Iwashita–Oda 2 r N J_n), ξ_t = m g sin ψ/k_t the tangential spring's elongation and k_slip = 0
 // except Kuhn–Bagi, whose velocity sees the sliding: k_r R* (a_j − a_i)/(2(a_i + a_j)); within
 // 0.5 % (soft contact). A constant torque cannot rest: its residual spin halves with Δt (2 ± 0.3).
@@ -170,7 +164,7 @@ TEST(SphereSphere, HoldLimitIsTheTorqueOnIOverItsLeverArm) {
                                               {"constant_directional_torque", kMuR * Rs / ai},
                                               {"luding_spring", kMuR * Rs / ai},
                                               {"kuhn_bagi_spring", kMuR * Rs / ai},
-                                              {"contact_point_spring", kMuR * Rs / ai},
+                                              {"contact_point_spring", kMuR},
                                               {"epsd", kMuR * Rs / ai},
                                               {"iwashita_oda", 0.05 * r_io / ai},
                                               {"viscous_torque", 0.0}};
@@ -196,7 +190,7 @@ TEST(SphereSphere, HoldLimitIsTheTorqueOnIOverItsLeverArm) {
       const double a = gp.ai(), R2 = gp.Rs();
       const std::map<std::string, double> k_i{{"luding_spring", kr * R2 * R2},
                                               {"kuhn_bagi_spring", kr * R2 * R2},
-                                              {"contact_point_spring", (a + gp.aj()) / gp.aj() * kr * R2 * R2},
+                                              {"contact_point_spring", kr * a * a},
                                               {"epsd", 2.25 * kn * kMuR * kMuR * R2 * R2},
                                               {"iwashita_oda", 2 * r_io * N * 0.5}};
       const double xi_t = m * g0 * std::sin(psi) / ref().k_t();
@@ -257,10 +251,11 @@ TEST(SphereSphere, ApexLaunchStopsWhereTheLeverSaysAndOnlySpringsComeToRest) {
 // 1e-9), and once the relative motion has stopped the pair turns rigidly at
 // Ω = L0/(I_i + I_j + μ d²), μ = m_i m_j/(m_i + m_j) (1 %). M1, M2 brake each body's own spin: they
 // destroy L (> 90 % of it) and the pair does not turn on (mean orbit rate below 5 % of Ω: what is
-// left is a slow creep held by friction against the braking torques). The contact-point spring sees no
-// relative rolling when a_i ω_i = a_j ω_j: for equal radii that is the rigid rotation, for 1:3
-// not — the pair keeps rolling on itself, at a rate independent of Δt (ratio 1 ± 0.05), with L
-// conserved (its torques balance, q_j = −q_i by its header).
+// left is a slow creep held by friction against the braking torques). The contact-point spring
+// (its header: q_i = a_i n × f_r, q_j = −a_j n × f_r) balances its torques only for equal radii,
+// where its rest is the rigid rotation; at 1:3 q_i + q_j = (a_i − a_j) n × f_r ≠ 0 changes L by
+// O(L0) (more than half of it), and its spring is at rest when a_i ω_i = a_j ω_j, not when
+// ω_i = ω_j: the pair keeps rolling on itself, at a rate independent of Δt (ratio 1 ± 0.05).
 TEST(SphereSphere, FreePairKeepsItsAngularMomentumAndTurnsRigidlyUnlessTheLawSaysOtherwise) {
   const std::vector<std::string> objective{"luding_spring", "kuhn_bagi_spring", "epsd"};
   const auto rs = battery({"luding_spring", "kuhn_bagi_spring", "epsd", "constant_directional_torque",
@@ -274,7 +269,7 @@ TEST(SphereSphere, FreePairKeepsItsAngularMomentumAndTurnsRigidlyUnlessTheLawSay
     const double mu = bi.m * bj.m / (bi.m + bj.m), d = kR + Rj - P / ref().k_n;
     const double Omega = bi.I * omega0 / (bi.I + bj.I + mu * d * d);
     for (const std::string law : {"luding_spring", "kuhn_bagi_spring", "epsd", "constant_directional_torque",
-                                  "relative_constant_torque", "contact_point_spring"}) {
+                                  "relative_constant_torque"}) {
       const auto& L = find(rs, law, "free_pair_ss", "angular momentum max |L - L0|/L0, free pair, " + label);
       EXPECT_LE(L.value, 1e-9) << describe(L);
     }
@@ -298,9 +293,12 @@ TEST(SphereSphere, FreePairKeepsItsAngularMomentumAndTurnsRigidlyUnlessTheLawSay
     }
     const auto& cp = find(rs, "contact_point_spring", "free_pair_ss", "relative rolling spin RMS 0.4-0.6 s, free pair, " + label);
     const auto& cq = find(rs, "contact_point_spring", "free_pair_ss", "relative spin RMS ratio Δt : Δt/2, free pair, " + label);
+    const auto& cL = find(rs, "contact_point_spring", "free_pair_ss", "angular momentum max |L - L0|/L0, free pair, " + label);
     if (Rj == kR) {
+      EXPECT_LE(cL.value, 1e-9) << "equal radii: its torques balance: " << describe(cL);
       EXPECT_LE(cp.value, 1e-4) << "equal radii: rigid rotation is its rest: " << describe(cp);
     } else {
+      EXPECT_GT(cL.value, 0.5) << "1:3: q_i + q_j = (a_i − a_j) n × f_r changes L: " << describe(cL);
       EXPECT_GT(cp.value, 1e-3) << "1:3: keeps rolling on itself: " << describe(cp);
       EXPECT_NEAR(cq.value, 1.0, 0.05) << "steady, not chatter: " << describe(cq);
     }
