@@ -286,10 +286,8 @@ TEST(SphereSphere, FreePairKeepsItsAngularMomentumAndTurnsRigidlyUnlessTheLawSay
     for (const std::string law : {"spin_torque_total_force", "spin_torque_elastic_force"}) {
       const auto& L = find(rs, law, "free_pair_ss", "angular momentum max |L - L0|/L0, free pair, " + label);
       EXPECT_GT(L.value, 0.9) << "angular momentum destroyed: " << describe(L);
-      for (const auto& rec : rs)
-        if (rec.law == law && rec.protocol == "free_pair_ss" && rec.figure.rfind("final", 0) == 0 &&
-            rec.figure.find(label) != std::string::npos)
-          EXPECT_LE(std::abs(rec.value), 5e-2 * Omega) << "the pair does not turn on: " << describe(rec);
+      const auto& o = find(rs, law, "free_pair_ss", "final rotation (mean orbit rate), free pair, " + label);
+      EXPECT_LE(std::abs(o.value), 5e-2 * Omega) << "the pair does not turn on: " << describe(o);
     }
     const auto& cp = find(rs, "contact_point_spring", "free_pair_ss", "relative rolling spin RMS 0.4-0.6 s, free pair, " + label);
     const auto& cq = find(rs, "contact_point_spring", "free_pair_ss", "relative spin RMS ratio Δt : Δt/2, free pair, " + label);
