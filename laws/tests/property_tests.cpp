@@ -128,20 +128,14 @@ TYPED_TEST_SUITE(TorqueLaw, TorqueLawTypes, LawNames);
 // Random contacts of the four families (equal, 1:3, 1:10 radii, wall), overlaps 1e-12 to 0.5
 // of the smaller radius, 10 % zero spins, random Δt in [1e-7, 1e-4] s, with the history carried
 // from one random contact to the next (so the projection runs on arbitrary turns of n).
-// Passivity of a law with history is asserted in every step in which its torque keeps its
-// direction (dot(q_prev, q) ≥ 0). In a step that reverses a slipping spring (one increment
-// larger than twice the yield rotation: possible only in such unresolved jumps) the slider's
-// trapezoidal booking (law.hpp) — the integrator's own energy transfer ½(f_old + f_new)·Δx minus
-// the stored-energy change — is negative; those steps are counted and printed, not failed.
 TYPED_TEST(TorqueLaw, BoundedFiniteAndPassiveOnRandomKinematics) {
   using L = TypeParam;
   const L law{};
   std::mt19937_64 rng(20261213);
   typename L::State s{};
   NormalPick::State ns{};
-  long n_negative_power = 0, n_over = 0, n_nonfinite = 0, n_active = 0, n_reversal = 0;
+  long n_negative_power = 0, n_over = 0, n_nonfinite = 0, n_active = 0;
   double worst_over = 0.0;
-  Vec3 q_prev{};
   for (int step = 0; step < 100000; ++step) {
     const Family fam = family_of(step);
     const Pair p = random_pair(rng, fam);
@@ -167,24 +161,16 @@ TYPED_TEST(TorqueLaw, BoundedFiniteAndPassiveOnRandomKinematics) {
     // power ≥ 0 to round-off on the energies involved
     const double pscale = out.stored_energy / dt + norm(out.torque_i) * norm(k.w_i) + norm(out.torque_j) * norm(k.w_j) +
                           norm(out.torque_i) * norm(k.w_rel) + 1e-300;
-    const bool reversal = !std::is_empty_v<typename L::State> && dot(q_prev, out.torque_i) < 0.0;
-    q_prev = out.torque_i;
     if (out.power_dissipated < -1e-9 * pscale) {
       const bool unequal = fam == Family::ratio3 || fam == Family::ratio10;
       if (!passive_any_radii<L>() && unequal) ++n_active;
-      if (reversal) {
-        ++n_reversal;
-      } else if (passive_any_radii<L>() || !unequal) {
+      if (passive_any_radii<L>() || !unequal) {
         if (++n_negative_power < 5)
           ADD_FAILURE() << "negative dissipated power " << out.power_dissipated << " (scale " << pscale << ") at step "
                         << step << " family " << int(fam);
       }
     }
   }
-  if (n_reversal)
-    std::printf("[passivity] %s: negative booked dissipation in %ld of 100000 random steps, all of them steps that reverse "
-                "the torque (unresolved jumps; see above)\n",
-                std::string(L::info.name).c_str(), n_reversal);
   EXPECT_EQ(n_nonfinite, 0);
   EXPECT_EQ(n_over, 0) << "worst relative excess over max_torque " << worst_over;
   if constexpr (!passive_any_radii<L>()) {

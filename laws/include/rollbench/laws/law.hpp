@@ -20,7 +20,8 @@
 // force times the slip displacement, ½k(ξ_old + ξ_new)·(ξ_trial − ξ_new), with ξ_old the
 // history at entry (in the current frame) and ξ_trial = ξ_old + vΔt; so that stored-energy
 // change plus dissipation is exactly the trapezoidal work ½k(ξ_old + ξ_new)·vΔt of the spring,
-// in stick and in slip. The dashpot books γ|v|². (The earlier booking, the energy removed by
+// in stick and in slip (a step that reverses the spring, ξ_old·ξ_trial < 0, books the energy
+// the reset removes: ≥ 0). The dashpot books γ|v|². (The earlier booking, the energy removed by
 // the reset ½k(|ξ_trial|² − |ξ_new|²), exceeded the work by ½k|vΔt|² per sliding step: first
 // order in Δt, 40–60 % of a sliding ball's loss at Δt = t_c/50, and it left every assembly's
 // energy ledger open.) Rolling and torsion sliders, EPSD and Iwashita–Oda use the same rule.
@@ -130,8 +131,13 @@ inline SliderStep spring_dashpot_slider(Vec3& xi, const Vec3& v, double k, doubl
   const Vec3 xi_reset = select(k > 0.0, (-1.0 / k) * (out.f + gamma * v), Vec3{});
   xi = select(slip, xi_reset, xi);
   const double e_after = 0.5 * k * norm2(xi);
-  // mean spring force × slip displacement (the comment at the top); exactly 0 in stick
-  const double slip_energy = 0.5 * k * dot(xi_old + xi, xi_trial - xi);
+  // mean spring force × slip displacement (the comment at the top); exactly 0 in stick. A step
+  // whose increment reverses the spring (ξ_old·ξ_trial < 0: larger than the spring itself, an
+  // unresolved jump) books the energy the reset removes instead, ½k(|ξ_trial|² − |ξ|²) ≥ 0: the
+  // trapezoid would be negative there
+  const double slip_trap = 0.5 * k * dot(xi_old + xi, xi_trial - xi);
+  const double slip_reset = 0.5 * k * (norm2(xi_trial) - norm2(xi));
+  const double slip_energy = dot(xi_old, xi_trial) >= 0.0 ? slip_trap : slip_reset;
   out.slipping = slip;
   out.stored_energy = e_after;
   out.power_dissipated = gamma * norm2(v) + (dt > 0.0 ? slip_energy / dt : 0.0);

@@ -92,7 +92,9 @@ struct Epsd {
     s.M = M;
     // mean spring torque × slip rotation, (M_old + M)·(M_trial − M)/(2 k_r): the trapezoidal
     // booking of law.hpp's slider (exactly 0 below the limit, where M = M_trial)
-    const double slip_energy = k_r > 0.0 ? dot(M_old + M, M_trial - M) / (2.0 * k_r) : 0.0;
+    // (a step that reverses the spring, M_old·M_trial < 0, books the energy the cap removes)
+    const double slip_work = dot(M_old, M_trial) >= 0.0 ? dot(M_old + M, M_trial - M) : norm2(M_trial) - norm2(M);
+    const double slip_energy = k_r > 0.0 ? slip_work / (2.0 * k_r) : 0.0;
     out.slipping = slip;
     // C_r = η_r 2 sqrt(I_r k_r), times f at full mobilisation
     const double C_r = p.eta_r * 2.0 * std::sqrt(k.I_r * k_r) * (out.slipping ? p.f : 1.0);

@@ -70,7 +70,9 @@ struct IwashitaOda {
     if (m2 > M_max * M_max) {
       s.M = M_max > 0.0 ? (M_max / std::sqrt(m2)) * s.M : Vec3{};
       // mean spring torque × slip rotation (the trapezoidal booking of law.hpp's slider)
-      if (K_r > 0.0) slip_energy = dot(M_old + s.M, M_trial - s.M) / (2.0 * K_r);
+      // (a step that reverses the spring, M_old·M_trial < 0, books the energy the cap removes)
+      const double w = dot(M_old, M_trial) >= 0.0 ? dot(M_old + s.M, M_trial - s.M) : norm2(M_trial) - norm2(s.M);
+      if (K_r > 0.0) slip_energy = w / (2.0 * K_r);
       out.slipping = true;
     }
     out.torque_i = s.M;
