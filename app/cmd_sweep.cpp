@@ -35,6 +35,19 @@ sweep::Preset sweep_preset(const std::string& preset, const std::vector<std::str
   return p;
 }
 
+// The sweep's tables from the finished cases in `out`; with several packings also the verdicts
+// by difference in differences (decide.hpp).
+sweep::SweepAnalysis write_tables(const sweep::Preset& p, const std::string& out) {
+  auto a = sweep::analyse_sweep(p, out);
+  sweep::write_sweep_tables(a, out);
+  if (p.n_packings > 1) {
+    const auto rows = sweep::decide(a);
+    sweep::write_decision_tables(a, rows, out);
+    sweep::write_decision_report(a, rows, out);
+  }
+  return a;
+}
+
 void add_sweep_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "shear-rate sweep of the rolling models (quick or paper preset)");
   static std::string preset = "quick", out = "sweep", shard, cases_file;
@@ -90,13 +103,7 @@ void add_sweep_command(CLI::App& app) {
       if (!std::filesystem::exists(std::filesystem::path(out) / "plan.json") ||
           sweep::read_file(std::filesystem::path(out) / "plan.json") != sweep::plan_json(p))
         throw std::invalid_argument("--tables-only: '" + out + "' holds no sweep of this plan (plan.json differs or is missing)");
-      const auto a = sweep::analyse_sweep(p, out);
-      sweep::write_sweep_tables(a, out);
-      if (p.n_packings > 1) {
-        const auto rows = sweep::decide(a);
-        sweep::write_decision_tables(a, rows, out);
-        sweep::write_decision_report(a, rows, out);
-      }
+      write_tables(p, out);
       std::printf("tables of the finished cases written to %s/\n", out.c_str());
       return;
     }
@@ -114,15 +121,8 @@ void add_sweep_command(CLI::App& app) {
                   summary.computed, summary.reused, summary.failed, summary.wall_seconds, out.c_str(), p.name.c_str());
       return;
     }
-    const auto a = sweep::analyse_sweep(p, out);
-    sweep::write_sweep_tables(a, out);
-    if (p.n_packings > 1) {
-      // the multi-packing design: verdicts by difference in differences (decide.hpp)
-      const auto rows = sweep::decide(a);
-      sweep::write_decision_tables(a, rows, out);
-      sweep::write_decision_report(a, rows, out);
-      std::printf("decision tables: %s/verdict.csv, verdict.md\n", out.c_str());
-    }
+    const auto a = write_tables(p, out);
+    if (p.n_packings > 1) std::printf("decision tables: %s/verdict.csv, verdict.md\n", out.c_str());
     std::printf("sweep '%s': %zu cases (%d computed, %d reused, %d failed) in %.0f s; tables in %s/\n", p.name.c_str(),
                 summary.cases.size(), summary.computed, summary.reused, summary.failed, summary.wall_seconds, out.c_str());
     for (const auto& r : a.rates)
