@@ -87,20 +87,24 @@ struct LudingAdhesive {
   double elastic_force(double delta, const Branch& b) const {
     return std::max(b.k2 * (delta - b.delta0), -p.k_c * delta);
   }
-  // U = ∫_0^δ F_el ds
+  // U = ∫_0^δ F_el ds: −½ k_c δ² on the adhesive branch (δ ≤ δ_c), else
+  // −½ k_c δ_c² + ½ k_2 [(δ − δ_0)² − (δ_c − δ_0)²]. Both sides evaluated and selected (no
+  // branch: the solver's contact loop vectorises; law.hpp).
   double energy(double delta, const Branch& b) const {
-    if (delta <= b.delta_c) return -0.5 * p.k_c * delta * delta;
+    const double adhesive = -0.5 * p.k_c * delta * delta;
     const double a = b.delta_c - b.delta0, c = delta - b.delta0;
-    return -0.5 * p.k_c * b.delta_c * b.delta_c + 0.5 * b.k2 * (c * c - a * a);
+    const double elastic = -0.5 * p.k_c * b.delta_c * b.delta_c + 0.5 * b.k2 * (c * c - a * a);
+    return delta <= b.delta_c ? adhesive : elastic;
   }
   // Cumulative plastic dissipation D(d) = ½ k_1 d² − U(d; d)
   double plastic_work(double d, double delta_p) const {
     return 0.5 * p.k_1 * d * d - energy(d, branch(d, delta_p));
   }
   // δ_max^p = k_p/(k_p − k_1) φ_f 2 R_i R_j/(R_i + R_j)
+  // (k_p = k_1: purely elastic, δ_max^p = ∞; a select, not an early return)
   double plastic_limit(const ContactKinematics& k) const {
-    if (!(p.k_p > p.k_1)) return kInf;
-    return p.k_p / (p.k_p - p.k_1) * p.phi_f * 2.0 * detail::harmonic_product(k.R_i, k.R_j);
+    const double limit = p.k_p / (p.k_p - p.k_1) * p.phi_f * 2.0 * detail::harmonic_product(k.R_i, k.R_j);
+    return p.k_p > p.k_1 ? limit : kInf;
   }
 
   NormalOutput evaluate(const ContactKinematics& k, State& s) const {
@@ -117,7 +121,9 @@ struct LudingAdhesive {
     out.f_limit = f_el + p.k_c * delta;
     // tangent stiffness dF_el/dδ of the branch in use: −k_c (adhesive), k_1 (virgin loading), k_2
     const bool adhesive = b.k2 * (delta - b.delta0) < -p.k_c * delta;
-    const bool virgin = delta >= s.delta_max && d < delta_p && k.delta_dot > 0.0;
+    // `&` of the three, not `&&` (GCC turns that into branches, which stop the vectorisation
+    // of the solver's contact loop: a select between two branch masks is not supported)
+    const bool virgin = (delta >= s.delta_max) & (d < delta_p) & (k.delta_dot > 0.0);
     out.k_n = adhesive ? -p.k_c : (virgin ? p.k_1 : b.k2);
     // F_n = F_el + γ_n dδ/dt
     out.f = f_el + p.gamma_n * k.delta_dot;
