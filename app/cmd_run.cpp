@@ -86,6 +86,7 @@ void run(const RunOptions& o) {
   std::printf("throughput %.4g particle-steps/s  %.2f ns/contact  contacts/particle %.3f  pairs/particle %.3f  rebuilds %lld  wall %.2f s\n",
               r.timing.particle_steps_per_s, r.timing.ns_per_contact, r.timing.contacts_per_particle, r.timing.pairs_per_particle,
               static_cast<long long>(r.timing.rebuilds), r.timing.wall_seconds);
+  std::printf("contact loop: %s\n", r.fast_path ? "fast path (compiled for these laws, vectorised)" : "not on the fast path (laws outside it through AnyLaw)");
   std::printf("second half means: Z %.4f  tau/P %.4f  P %.5g Pa  ledger %s (max |residual| %.3e)\n", Z, mu, P,
               r.ledger_closed ? "closed" : "NOT CLOSED", r.max_ledger_residual);
   const json out = j.value("output", json::object());
@@ -95,7 +96,7 @@ void run(const RunOptions& o) {
   if (!js.empty()) {
     json res{{"status", ra::to_string(r.status)}, {"message", r.message}, {"ledger_closed", r.ledger_closed},
              {"max_ledger_residual", r.max_ledger_residual}, {"dt", r.dt}, {"t_c", r.t_c}, {"shear_rate", r.shear_rate},
-             {"particles", s.size()}, {"threads", cfg.threads}, {"timing", ra::to_json(r.timing)},
+             {"fast_path", r.fast_path}, {"particles", s.size()}, {"threads", cfg.threads}, {"timing", ra::to_json(r.timing)},
              {"mean_coordination", Z}, {"mean_stress_ratio", mu}, {"mean_pressure", P}};
     const std::string tmp = js + ".tmp";
     std::ofstream(tmp) << res.dump(2) << "\n";

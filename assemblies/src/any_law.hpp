@@ -2,9 +2,9 @@
 // not compile a dedicated step loop for.
 //
 // Why: visiting every registry combination (normal × tangential × rolling × twisting × 2D/3D)
-// would compile a few hundred step loops. The solver compiles dedicated loops for the fast set
-// (linear_spring_dashpot normal; none, luding_spring and epsd rolling; no twisting) and routes
-// every other law of a kind through AnyLaw: one switch on the variant index per contact (a
+// would compile a few hundred step loops. The solver compiles dedicated loops for the fast path
+// (declared once, below: FastNormalLaws × FastRollingLaws, no twisting) and routes every other
+// law of a kind through AnyLaw: one switch on the variant index per contact (a
 // branch that is the same for the whole run, so always predicted), no virtual call, no name
 // lookup, no allocation. The law's State lives in a zeroed byte block big enough for every
 // alternative of the kind and is copied in and out around the evaluation (trivially copyable).
@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
 #include <variant>
 
 #include "rollbench/laws/contact_model.hpp"
@@ -71,11 +72,80 @@ struct AnyLaw {
 
 namespace rollbench::assemblies::detail {
 
-// Call f(model) once with the run's ContactModel: a dedicated type for the fast set, AnyLaw for
-// every other law of a kind (see above). 2 × 4 × 2 model types in all.
+template <class... L>
+struct LawList {};
+
+template <class Law, class List>
+inline constexpr bool in_list = false;
+template <class Law, class... L>
+inline constexpr bool in_list<Law, LawList<L...>> = (std::is_same_v<Law, L> || ...);
+
+// ---------------------------------------------------------------------------------------------
+// The fast path — the one place that says which combinations get a dedicated, vectorised
+// contact loop (engine.hpp evaluate_chunk: 8 contacts per AVX-512 instruction): every normal
+// law of FastNormalLaws × every rolling law of FastRollingLaws, with the tangential slider and
+// no twisting. These are the laws the shear-rate comparison runs (sweep/plan.hpp
+// comparison_models, the reference `none`, and Luding's normal law of seed 000). Their code is
+// written with selects (law.hpp), so GCC 12 vectorises the loop for each of them: checked with
+// -fopt-info-vec-optimized on evaluate_chunk<false> and <true> for all 16 combinations (every
+// loop GCC distributes it into is vectorised with 64-byte vectors; a `&&` in luding_adhesive
+// had left part of it scalar, 2.6× slower). Their cost per particle-step against Model 5's is
+// benchmarks/bench_rolling_laws.cpp. A law added here costs a step-loop instantiation per
+// dimension and per law of the other lists (measured: ~4 s of compile time each).
+using FastNormalLaws = LawList<LinearSpringDashpot, LudingAdhesive>;
+using FastRollingLaws = LawList<NoRolling, SpinTorqueTotalForce, SpinTorqueElasticForce, RelativeConstantTorque,
+                                KuhnBagiSpring, LudingSpring, ContactPointSpring, Epsd>;
+using FastTwistingLaws = LawList<NoTwisting>;
+
+// Whether a model type is a fast-path combination (the result's `fast_path`).
+template <class Model>
+inline constexpr bool is_fast_model =
+    in_list<typename Model::Normal, FastNormalLaws> && std::is_same_v<typename Model::Tangential, TangentialSpringDashpotSlider> &&
+    in_list<typename Model::Rolling, FastRollingLaws> && in_list<typename Model::Twisting, FastTwistingLaws>;
+
+template <class... L, class Variant>
+bool holds_one_of(LawList<L...>, const Variant& v) {
+  return (std::holds_alternative<L>(v) || ...);
+}
+
+// Whether the run's laws are a fast-path combination.
+inline bool on_fast_path(const ModelChoice& c) {
+  return holds_one_of(FastNormalLaws{}, c.normal) && std::holds_alternative<TangentialSpringDashpotSlider>(c.tangential) &&
+         holds_one_of(FastRollingLaws{}, c.rolling) && holds_one_of(FastTwistingLaws{}, c.twisting);
+}
+
+// f(law) with the alternative of v that is in the list (the caller has checked that one is: the
+// last one is taken with std::get, which would throw otherwise).
+template <class L0, class... L, class Variant, class F>
+decltype(auto) with_law_of(LawList<L0, L...>, const Variant& v, F&& f) {
+  if constexpr (sizeof...(L) == 0) {
+    return f(std::get<L0>(v));
+  } else {
+    if (const auto* l = std::get_if<L0>(&v)) return f(*l);
+    return with_law_of(LawList<L...>{}, v, f);
+  }
+}
+
+// Call f(model) once with the run's ContactModel. Fast path (above): the model's own laws. Any
+// other combination (Hertz–Mindlin, the rolling laws outside the comparison, twisting) keeps
+// the dispatch it had before the fast path grew: linear normal and `none`, `luding_spring`,
+// `epsd` rolling as dedicated types, every other law of a kind through AnyLaw — 16 model types,
+// 3 of which are fast-path types as well; 29 per dimension in all.
 template <class F>
 decltype(auto) dispatch_model(const ModelChoice& c, F&& f) {
   const auto& tang = std::get<TangentialSpringDashpotSlider>(c.tangential);
+  if (on_fast_path(c)) {
+    return with_law_of(FastNormalLaws{}, c.normal, [&](const auto& normal) -> decltype(auto) {
+      return with_law_of(FastRollingLaws{}, c.rolling, [&](const auto& rolling) -> decltype(auto) {
+        return with_law_of(FastTwistingLaws{}, c.twisting, [&](const auto& twisting) -> decltype(auto) {
+          using N = std::decay_t<decltype(normal)>;
+          using R = std::decay_t<decltype(rolling)>;
+          using W = std::decay_t<decltype(twisting)>;
+          return f(ContactModel<N, TangentialSpringDashpotSlider, R, W>{normal, tang, rolling, twisting});
+        });
+      });
+    });
+  }
   auto with_twist = [&](const auto& normal, const auto& rolling) -> decltype(auto) {
     using N = std::decay_t<decltype(normal)>;
     using R = std::decay_t<decltype(rolling)>;

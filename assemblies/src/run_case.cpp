@@ -22,6 +22,8 @@ TimeStepInfo time_step_info(const Sample& s, const ModelChoice& model, double pr
       model.normal, model.rolling);
 }
 
+bool on_fast_path(const ModelSpec& model) { return detail::on_fast_path(model.make()); }
+
 CaseResult run_case(const Sample& sample, const CaseConfig& cfg, const CaseObserver& observer) {
   cfg.validate();
   sample.validate();

@@ -213,6 +213,7 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
   res.dt = dt;
   res.t_c = ts.t_c;
   res.shear_rate = gdot;
+  res.fast_path = is_fast_model<Model>;
   const double d_mean = s.mean_diameter();
   double rho_mean = 0;
   for (double r : s.density) rho_mean += r;

@@ -412,16 +412,16 @@ TEST(AssembliesLeesEdwards, ImageForceEqualsInteriorForce) {
 // torques and histories — the same IEEE operations in the same order (no FMA contraction), so
 // any difference means the chunking, a lane, an epilogue or the scatter changed a result. This
 // file is compiled with the solver library's flags, so the engine's loop is vectorised here too.
-// Sheared 3D Lees–Edwards assembly (LE images with s = ±1 included), 400 particles, several
-// windows of 128 pairs and part-filled chunks, 60 steps with rolling and sliding history.
-TEST(AssembliesContactLoop, WindowedVectorLoopEqualsPlainPairLoop) {
-  using M = ContactModel<LinearSpringDashpot, TangentialSpringDashpotSlider, Epsd, NoTwisting>;
-  const M model{LinearSpringDashpot({1e3, 0.5}), TangentialSpringDashpotSlider({500.0, 0.0, 0.4, 0.4, 0.0}),
-                Epsd({0.2, 2.25, 0.0, 0.0, 0.0}), NoTwisting{}};
-  const Sample& s0 = sample_3d();
-  rollbench::assemblies::detail::Engine<3, M> e;
+// Sheared Lees–Edwards assembly (LE images with s = ±1 included), several windows of 128 pairs
+// and part-filled chunks, 60 steps with rolling and sliding history.
+namespace {
+
+template <int DIM, class M>
+void expect_windowed_loop_equals_plain_loop(const M& model, const Sample& s0, double dt, const char* label) {
+  constexpr int G = DIM - 1;
+  rollbench::assemblies::detail::Engine<DIM, M> e;
   e.model = model;
-  e.setup = {3, Boundary::lees_edwards, 2e-6, 0.1 * s0.mean_diameter(), 1};
+  e.setup = {DIM, Boundary::lees_edwards, dt, 0.1 * s0.mean_diameter(), 1};
   e.load(s0);
   e.shear_rate = 20.0;
   e.start();
@@ -430,27 +430,27 @@ TEST(AssembliesContactLoop, WindowedVectorLoopEqualsPlainPairLoop) {
     // the state the step's force computation starts from
     bool bad = false;
     e.kick_drift(1.0, true, e.shear_rate * e.setup.dt, bad);
-    ASSERT_FALSE(bad);
-    e.lees_offset += e.shear_rate * e.L[2] * e.setup.dt;
+    ASSERT_FALSE(bad) << label;
+    e.lees_offset += e.shear_rate * e.L[G] * e.setup.dt;
     e.lees_offset -= e.L[0] * std::floor(e.lees_offset / e.L[0]);
     if (step % 20 == 0) e.rebuild();
     auto hist = e.hist;
     auto touch = e.touch;
     // plain reference loop
     std::vector<Vec3> f(e.n()), t(e.n());
-    const double V = e.shear_rate * e.L[2], Lx = e.L[0], Ly = e.L[1], Lg = e.L[2];
+    const double V = e.shear_rate * e.L[G], Lx = e.L[0], Ly = e.L[1], Lg = e.L[G];
     const double iLx = 1.0 / Lx, iLy = 1.0 / Ly;
     for (std::size_t k = 0; k < e.pi.size(); ++k) {
       const std::int32_t i = e.pi[k], j = e.pj[k];
       double d[3] = {e.x[i].x - e.x[j].x, e.x[i].y - e.x[j].y, e.x[i].z - e.x[j].z};
-      const double sh = d[2] > 0.5 * Lg ? 1.0 : (d[2] < -0.5 * Lg ? -1.0 : 0.0);
-      d[2] -= sh * Lg;
+      const double sh = d[G] > 0.5 * Lg ? 1.0 : (d[G] < -0.5 * Lg ? -1.0 : 0.0);
+      d[G] -= sh * Lg;
       d[0] -= sh * e.lees_offset;
       d[0] -= Lx * std::nearbyint(d[0] * iLx);
-      d[1] -= Ly * std::nearbyint(d[1] * iLy);
+      if (DIM == 3) d[1] -= Ly * std::nearbyint(d[1] * iLy);
       const double sr = e.R[i] + e.R[j];
       if (!(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < sr * sr)) {
-        if (touch[k]) { hist[k] = M::State{}; touch[k] = 0; }
+        if (touch[k]) { hist[k] = typename M::State{}; touch[k] = 0; }
         continue;
       }
       touch[k] = 1;
@@ -464,24 +464,138 @@ TEST(AssembliesContactLoop, WindowedVectorLoopEqualsPlainPairLoop) {
       t[i] += out.torque_i; t[j] += out.torque_j;
     }
     e.template compute_forces<false>();
-    ASSERT_EQ(std::memcmp(e.f.data(), f.data(), f.size() * sizeof(Vec3)), 0) << "forces differ at step " << step;
-    ASSERT_EQ(std::memcmp(e.t.data(), t.data(), t.size() * sizeof(Vec3)), 0) << "torques differ at step " << step;
-    ASSERT_EQ(e.touch, touch) << "touch flags differ at step " << step;
+    ASSERT_EQ(std::memcmp(e.f.data(), f.data(), f.size() * sizeof(Vec3)), 0) << label << ": forces differ at step " << step;
+    ASSERT_EQ(std::memcmp(e.t.data(), t.data(), t.size() * sizeof(Vec3)), 0) << label << ": torques differ at step " << step;
+    ASSERT_EQ(e.touch, touch) << label << ": touch flags differ at step " << step;
     for (std::size_t k = 0; k < hist.size(); ++k)
-      ASSERT_EQ(std::memcmp(&e.hist[k], &hist[k], sizeof(M::State)), 0) << "history of pair " << k << " differs at step " << step;
+      ASSERT_EQ(std::memcmp(&e.hist[k], &hist[k], sizeof(typename M::State)), 0)
+          << label << ": history of pair " << k << " differs at step " << step;
     compared += e.pi.size();
   }
-  std::printf("[contact loop] %zu listed pairs compared over 60 steps, %zu touching evaluations\n", compared, touching_seen);
-  EXPECT_GT(touching_seen, 60u * 200u);  // the assembly is dense: the comparison is not vacuous
+  std::printf("[contact loop] %s: %zu listed pairs compared over 60 steps, %zu touching evaluations\n", label, compared,
+              touching_seen);
+  EXPECT_GT(touching_seen, 60u * 150u) << label;  // the assembly is dense: the comparison is not vacuous
+}
+
+// Luding's normal law with adhesion and damping, on the test samples' stiffness scale.
+LudingAdhesive test_luding_adhesive(double m_mean) {
+  return LudingAdhesive({1e3, 5e3, 100.0, 0.05, 0.2 * 2.0 * std::sqrt(0.5 * m_mean * 1e3)});
+}
+double mean_mass(const Sample& s, int dim) {
+  double m = 0;
+  for (std::size_t p = 0; p < s.size(); ++p)
+    m += s.density[p] * (dim == 3 ? 4.0 / 3.0 * M_PI * std::pow(s.radius[p], 3) : M_PI * s.radius[p] * s.radius[p]);
+  return m / static_cast<double>(s.size());
+}
+
+}  // namespace
+
+TEST(AssembliesContactLoop, WindowedVectorLoopEqualsPlainPairLoop) {
+  using M = ContactModel<LinearSpringDashpot, TangentialSpringDashpotSlider, Epsd, NoTwisting>;
+  const M model{LinearSpringDashpot({1e3, 0.5}), TangentialSpringDashpotSlider({500.0, 0.0, 0.4, 0.4, 0.0}),
+                Epsd({0.2, 2.25, 0.0, 0.0, 0.0}), NoTwisting{}};
+  expect_windowed_loop_equals_plain_loop<3>(model, sample_3d(), 2e-6, "3D linear + epsd");
+}
+
+// The same for the other fast-path laws (any_law.hpp): the constant-torque models, whose
+// torque on j is not −torque_i (M1, M2), the other rolling springs, and Luding's normal law.
+// 3D for M1 (every spin component), 2D (the sweep's dimension) for the rest.
+TEST(AssembliesContactLoop, WindowedVectorLoopEqualsPlainPairLoopFastPathLaws) {
+  const TangentialSpringDashpotSlider tang({500.0, 0.0, 0.4, 0.4, 0.0});
+  const LinearSpringDashpot linear({1e3, 0.5});
+  const LudingAdhesive luding3 = test_luding_adhesive(mean_mass(sample_3d(), 3));
+  const LudingAdhesive luding2 = test_luding_adhesive(mean_mass(sample_2d(), 2));
+  const double r = 0.5 * sample_2d().mean_diameter();
+  const RollingSpringParams spring{250.0, 0.0, 0.1, 0.1};
+  {
+    using M = ContactModel<LudingAdhesive, TangentialSpringDashpotSlider, SpinTorqueTotalForce, NoTwisting>;
+    static_assert(rollbench::assemblies::detail::is_fast_model<M>);
+    expect_windowed_loop_equals_plain_loop<3>(M{luding3, tang, SpinTorqueTotalForce({0.1}), {}}, sample_3d(), 2e-6,
+                                              "3D luding_adhesive + M1");
+  }
+  const double dt2 = 5e-5;
+  {
+    using M = ContactModel<LinearSpringDashpot, TangentialSpringDashpotSlider, SpinTorqueTotalForce, NoTwisting>;
+    expect_windowed_loop_equals_plain_loop<2>(M{linear, tang, SpinTorqueTotalForce({0.1}), {}}, sample_2d(), dt2,
+                                              "2D linear + M1");
+  }
+  {
+    using M = ContactModel<LudingAdhesive, TangentialSpringDashpotSlider, SpinTorqueElasticForce, NoTwisting>;
+    expect_windowed_loop_equals_plain_loop<2>(M{luding2, tang, SpinTorqueElasticForce({0.05 * r}), {}}, sample_2d(), dt2,
+                                              "2D luding_adhesive + M2");
+  }
+  {
+    using M = ContactModel<LudingAdhesive, TangentialSpringDashpotSlider, RelativeConstantTorque, NoTwisting>;
+    expect_windowed_loop_equals_plain_loop<2>(M{luding2, tang, RelativeConstantTorque({0.05 * r, 1.0}), {}}, sample_2d(),
+                                              dt2, "2D luding_adhesive + M3 (elastic force)");
+  }
+  {
+    using M = ContactModel<LinearSpringDashpot, TangentialSpringDashpotSlider, KuhnBagiSpring, NoTwisting>;
+    expect_windowed_loop_equals_plain_loop<2>(M{linear, tang, KuhnBagiSpring(spring), {}}, sample_2d(), dt2,
+                                              "2D linear + M4");
+  }
+  {
+    using M = ContactModel<LudingAdhesive, TangentialSpringDashpotSlider, LudingSpring, NoTwisting>;
+    expect_windowed_loop_equals_plain_loop<2>(M{luding2, tang, LudingSpring(spring), {}}, sample_2d(), dt2,
+                                              "2D luding_adhesive + M5");
+  }
+  {
+    using M = ContactModel<LudingAdhesive, TangentialSpringDashpotSlider, ContactPointSpring, NoTwisting>;
+    expect_windowed_loop_equals_plain_loop<2>(M{luding2, tang, ContactPointSpring(spring), {}}, sample_2d(), dt2,
+                                              "2D luding_adhesive + contact_point_spring");
+  }
+  {
+    using M = ContactModel<LudingAdhesive, TangentialSpringDashpotSlider, Epsd, NoTwisting>;
+    expect_windowed_loop_equals_plain_loop<2>(M{luding2, tang, Epsd({0.1, 3.0, 0.3, 0.5, 0.0}), {}}, sample_2d(), dt2,
+                                              "2D luding_adhesive + epsd");
+  }
+}
+
+// The fast path holds every law of the shear-rate comparison with both normal laws, and the
+// result says which path a run took.
+TEST(AssembliesDispatch, FastPathHoldsTheComparedLaws) {
+  for (const char* normal : {"linear_spring_dashpot", "luding_adhesive"})
+    for (const char* rolling : {"none", "spin_torque_total_force", "spin_torque_elastic_force", "relative_constant_torque",
+                                "kuhn_bagi_spring", "luding_spring", "contact_point_spring", "epsd"}) {
+      ModelSpec m;
+      m.normal = normal;
+      m.rolling = rolling;
+      EXPECT_TRUE(on_fast_path(m)) << normal << " + " << rolling;
+    }
+  ModelSpec m;
+  m.normal = "hertz_mindlin";
+  EXPECT_FALSE(on_fast_path(m));
+  m = ModelSpec{};
+  m.rolling = "viscous_torque";
+  EXPECT_FALSE(on_fast_path(m));
+  m = ModelSpec{};
+  m.twisting = "luding_torsion";
+  EXPECT_FALSE(on_fast_path(m));
+  auto c = test_case(Boundary::lees_edwards, "luding_spring");
+  c.strain_end = 0.002;
+  c.output_interval = 0.001;
+  const CaseResult fast = run_case(sample_2d(), c);
+  EXPECT_TRUE(fast.fast_path);
+  c.model.rolling = "viscous_torque";
+  c.model.rolling_params = {};
+  const CaseResult slow = run_case(sample_2d(), c);
+  EXPECT_FALSE(slow.fast_path);
 }
 
 // ---------------------------------------------------------------------------------------------
 // 1 and 2 threads give bit-identical outputs (deterministic reductions).
 TEST(AssembliesDeterminism, OneAndTwoThreadsIdentical) {
-  struct Case { const Sample* s; Boundary b; const char* rolling; };
+  struct Case { const Sample* s; Boundary b; const char* rolling; bool luding_normal = false; };
+  // the last: Luding's normal law and Model 1 (torque on j ≠ −torque on i) on the fast path
   for (const Case& k : {Case{&sample_3d(), Boundary::lees_edwards, "luding_spring"}, Case{&sample_3d_walls(), Boundary::walls, "epsd"},
-                        Case{&sample_2d(), Boundary::lees_edwards, "kuhn_bagi_spring"}}) {
+                        Case{&sample_2d(), Boundary::lees_edwards, "kuhn_bagi_spring"},
+                        Case{&sample_2d(), Boundary::lees_edwards, "spin_torque_total_force", true}}) {
     auto c = test_case(k.b, k.rolling);
+    if (k.luding_normal) {
+      const LudingAdhesive::Params p = test_luding_adhesive(mean_mass(*k.s, k.s->dim)).p;
+      c.model.normal = "luding_adhesive";
+      c.model.normal_params = {{"k_1", p.k_1}, {"k_p", p.k_p}, {"k_c", p.k_c}, {"phi_f", p.phi_f}, {"gamma_n", p.gamma_n}};
+    }
     c.strain_end = 0.02;
     c.output_interval = 0.005;
     c.threads = 1;

@@ -196,6 +196,7 @@ struct CaseResult {
   double dt = 0;              // time step used, s
   double t_c = 0;             // contact time it came from, s
   double shear_rate = 0;      // γ̇ used, 1/s
+  bool fast_path = false;     // true: the model ran on a dedicated, vectorised contact loop (see on_fast_path)
   std::vector<CurveRow> rows;
   Timing timing;
 };
@@ -210,6 +211,13 @@ struct CaseObserver {
   std::function<void(const CaseProgress&)> progress;  // at every output row
   std::function<void(const CurveRow&)> row;           // every output row as it is produced
 };
+
+// Whether a model runs on the solver's fast path: a contact loop compiled for exactly its laws,
+// vectorised (8 contacts per AVX-512 instruction). The set is declared once, in
+// src/any_law.hpp (FastNormalLaws × FastRollingLaws, tangential spring_dashpot_slider, twisting
+// none); every other combination runs its other laws through a per-contact switch (AnyLaw),
+// scalar. CaseResult::fast_path reports the same for a run.
+bool on_fast_path(const ModelSpec& model);
 
 // Runs the case from the sample; or, if cfg.checkpoint_path names an existing checkpoint of the
 // same case, resumes from it (the resumed run reproduces the uninterrupted one exactly).
