@@ -18,6 +18,10 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   cmd->add_option("--threads", opt->race_threads, "thread counts of the race, comma separated")->capture_default_str();
+  cmd->add_option("--repetitions", opt->repetitions,
+                  "repetitions of every benchmark, interleaved in random order (medians in the report)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   cmd->add_option("--filter", opt->filter, "regular expression selecting the suites' benchmarks");
   cmd->add_option("--bench-exe", opt->bench_exe, "the suites' binary (default: the one built with this tree)");
   cmd->callback([opt] { bench::run_bench(*opt); });

@@ -11,8 +11,9 @@ target_link_libraries(rollbench_benchmarks PRIVATE rollbench::laws rollbench_war
 rollbench_solver_codegen(rollbench_benchmarks)
 get_target_property(_rb_assemblies_type rollbench_assemblies TYPE)
 if(NOT _rb_assemblies_type STREQUAL "INTERFACE_LIBRARY" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_assembly.cpp)
-  target_sources(rollbench_benchmarks PRIVATE bench_assembly.cpp)
-  target_link_libraries(rollbench_benchmarks PRIVATE rollbench_assemblies)
+  # bench_rolling_laws.cpp: the compared rolling laws' cost in the solver, with the sweep's parameters
+  target_sources(rollbench_benchmarks PRIVATE bench_assembly.cpp bench_rolling_laws.cpp)
+  target_link_libraries(rollbench_benchmarks PRIVATE rollbench_assemblies rollbench_sweep)
   # the rollbench side of the race (race/race.py runs it)
   add_executable(rollbench_race race/rollbench_race.cpp)
   target_link_libraries(rollbench_race PRIVATE rollbench_assemblies CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #ifndef ROLLBENCH_BENCH_EXE
@@ -289,6 +290,71 @@ std::string assembly_section(const std::vector<json>& runs, double bw1, double b
   return md.str();
 }
 
+// The compared rolling laws in the solver (bench_rolling_laws.cpp): median ns per particle-step
+// over the repetitions, and its ratio to Model 5's median with the same normal law and size.
+std::string rolling_laws_section(const std::vector<json>& runs) {
+  static const std::regex re(R"(^rolling_laws/(\w+)/N:(\d+)/normal:(\w+)/rolling:(\w+))");
+  struct Law {
+    std::vector<double> ns, cpu;
+    double fast = NAN, z = NAN;
+  };
+  // (case, N, normal) -> law label -> repetitions
+  std::map<std::tuple<std::string, long, std::string>, std::map<std::string, Law>> t;
+  std::vector<std::string> order;
+  for (const auto& b : runs) {
+    std::smatch m;
+    const std::string name = b.value("name", "");
+    if (!std::regex_search(name, m, re)) continue;
+    Law& l = t[{m[1], std::stol(m[2]), m[3]}][m[4]];
+    l.ns.push_back(num(b, "ns_per_particle_step"));
+    l.cpu.push_back(num(b, "cpu_ns_per_particle_step"));
+    l.fast = num(b, "fast_path");
+    l.z = num(b, "contacts_per_particle");
+    if (std::find(order.begin(), order.end(), m[4].str()) == order.end()) order.push_back(m[4]);
+  }
+  if (t.empty()) return "";
+  // the bench's registration order (repetitions interleaved at random arrive in any order)
+  static const std::vector<std::string> canonical{"M1", "M2", "M3", "M3_elastic", "M4", "M5", "contact_point_spring", "epsd", "none"};
+  auto rank = [&](const std::string& l) {
+    return static_cast<std::size_t>(std::find(canonical.begin(), canonical.end(), l) - canonical.begin());
+  };
+  std::stable_sort(order.begin(), order.end(), [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n == 0 ? NAN : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+  };
+  std::ostringstream md;
+  md << "## The compared rolling laws in the solver\n\n"
+     << "2D Lees–Edwards shear under the stress servo with the sweep's parameters (bench_rolling_laws.cpp). "
+        "Median ns per particle-step over the repetitions (run with "
+        "`--benchmark_repetitions=R --benchmark_enable_random_interleaving=true`, so that the laws share the "
+        "machine's drift) and its ratio to Model 5 (`luding_spring`) with the same normal law and N: wall time "
+        "of the step loop, and CPU time of the process (on a loaded machine the wall time also counts waiting "
+        "for a core). Target (issue 9): every law on the fast path, within 1.3× of M5.\n\n";
+  for (const auto& [key, laws] : t) {
+    const auto& [cs, n, normal] = key;
+    md << "**" << cs << ", N = " << n << ", normal law `" << normal << "`**\n\n"
+       << "| rolling law | fast path | wall ns/particle-step | min–max | ratio to M5 | CPU ns/particle-step | min–max | ratio to M5 | repetitions | contacts/particle |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|\n";
+    const double m5 = laws.count("M5") ? median(laws.at("M5").ns) : NAN;
+    const double m5c = laws.count("M5") ? median(laws.at("M5").cpu) : NAN;
+    for (const auto& label : order) {
+      if (!laws.count(label)) continue;
+      const Law& l = laws.at(label);
+      const double med = median(l.ns), medc = median(l.cpu);
+      md << "| " << label << " | " << (l.fast == 1.0 ? "yes" : (l.fast == 0.0 ? "no" : "?")) << " | " << fmt(med, "%.1f")
+         << " | " << fmt(*std::min_element(l.ns.begin(), l.ns.end()), "%.1f") << "–"
+         << fmt(*std::max_element(l.ns.begin(), l.ns.end()), "%.1f") << " | " << fmt(med / m5, "%.2f") << " | "
+         << fmt(medc, "%.1f") << " | " << fmt(*std::min_element(l.cpu.begin(), l.cpu.end()), "%.1f") << "–"
+         << fmt(*std::max_element(l.cpu.begin(), l.cpu.end()), "%.1f") << " | " << fmt(medc / m5c, "%.2f") << " | "
+         << l.ns.size() << " | " << fmt(l.z, "%.2f") << " |\n";
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
 std::string iso_now() {
   std::time_t t = std::time(nullptr);
   char buf[64];
@@ -317,6 +383,7 @@ std::string render_report(const json& suites, const std::string& race_md, const 
   md << machine_section(runs, bw1, bw2, peak1);
   md << contact_section(runs, peak1);
   md << assembly_section(runs, bw1, bw2);
+  md << rolling_laws_section(runs);
   if (!race_md.empty()) {
     md << "---\n\n*" << race_note << "*\n\n" << race_md;
   } else {
@@ -340,6 +407,8 @@ std::string run_bench(const BenchOptions& opt) {
     if (filter.empty()) filter = "^(contact/|stream|peak|assembly/[a-z0-9_]+/N:1000/)";
   }
   if (!filter.empty()) cmd += " --benchmark_filter=" + shell_quote(filter);
+  if (opt.repetitions > 1)
+    cmd += " --benchmark_repetitions=" + std::to_string(opt.repetitions) + " --benchmark_enable_random_interleaving=true";
   std::cout << "bench: running the suites (" << (opt.quick ? "quick" : "full") << ") ..." << std::endl;
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("bench: the suites failed: " + cmd);
   const json suites = json::parse(read_text(json_path));

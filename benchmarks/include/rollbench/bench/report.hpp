@@ -23,6 +23,7 @@ struct BenchOptions {
   std::string race_script;    // race.py (default: the one in this source tree)
   std::string rollbench_exe;  // rollbench's race driver (default: rollbench_race built with this tree)
   std::string filter;         // extra --benchmark_filter (empty: all suites)
+  int repetitions = 1;        // > 1: --benchmark_repetitions with random interleaving
 };
 
 // Runs what the options ask for and writes <out_dir>/report.md (and suites.json, race/...).

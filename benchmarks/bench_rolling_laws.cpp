@@ -1,0 +1,192 @@
+// rollbench benchmarks — the cost of each rolling law the shear-rate comparison runs, in the
+// solver, per particle-step (issue 9: every compared law within 1.3× of Model 5's cost).
+//
+// Case: 2D Lees–Edwards simple shear under the stress servo, as the sweep runs it
+// (assemblies/sweep, preset `quick`: the narrow size distribution 0.3–0.4 mm, ρ = 2650 kg/m³,
+// P = 1e5 N/m, k_n = κ P with κ = 1e3, k_t = 2/7 k_n, μ = 0.5, μ_r = 0.1, Δt = t_c/50, I = 4e-2;
+// the rolling parameters from the sweep's own `rolling_params`). One sample of 256 disks is
+// prepared by the solver's preparation; the ~2000-disk case is its 3 × 3 periodic tiling (2304
+// disks: the same local structure, so size is the only difference). Every law runs the same
+// number of steps from the same sample (10,000 steps, shear strain ≈ 0.6).
+//
+// Normal laws: `linear_spring_dashpot` (k_n, e = 0.5: the sweep's) and `luding_adhesive`
+// (Luding 2008, seed 000's normal law: k_1 = k_n, k_p = 5 k_n, k_c = 0.1 k_n, φ_f = 0.05,
+// γ_n = the linear law's restitution damping for e = 0.5 at the mean pair mass).
+//
+// Rolling laws (label: registry name): M1 spin_torque_total_force, M2 spin_torque_elastic_force,
+// M3 relative_constant_torque, M3_elastic (its use_elastic_force = 1), M4 kuhn_bagi_spring,
+// M5 luding_spring, contact_point_spring, epsd, none.
+//
+// Time reported: the step loop's wall time per step (manual time); counters
+// ns_per_particle_step (wall), cpu_ns_per_particle_step (the process's CPU time: robust to a
+// loaded machine), ns_per_contact, contacts_per_particle and fast_path (1: the model ran on the
+// dedicated vectorised contact loop). The bench report (`rollbench bench`) prints the ratio
+// of each law to M5 with the same normal law and size, per repetition (run with
+// --benchmark_repetitions=R --benchmark_enable_random_interleaving=true so that the laws are
+// interleaved in time on a loaded machine) and their median. Benchmarks never assert.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "rollbench/assemblies/assemblies.hpp"
+#include "rollbench/sweep/plan.hpp"
+
+namespace rollbench::bench {
+namespace {
+
+namespace asmb = rollbench::assemblies;
+
+constexpr double kInertialNumber = 4e-2;
+constexpr int kSteps = 10000;
+
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+const sweep::Preset& preset() {
+  static const sweep::Preset p = sweep::make_preset("quick");
+  return p;
+}
+const sweep::SizeDistribution& psd() { return sweep::psd_of(preset(), "narrow"); }
+double k_n() { return preset().stiffness_level * preset().pressure; }
+
+asmb::ModelSpec model_spec(const std::string& normal, const std::string& rolling_label, double mean_radius, double mu) {
+  const sweep::Preset& p = preset();
+  asmb::ModelSpec m;
+  const double kn = k_n();
+  m.normal = normal;
+  if (normal == "luding_adhesive") {
+    // γ_n = 2 sqrt(m_eff k_n)(−ln e)/sqrt(π² + ln² e) at the mean pair mass (unit depth)
+    const double m_mean = p.density * std::numbers::pi * mean_radius * mean_radius;
+    const double l = std::log(p.restitution);
+    const double gamma = 2.0 * std::sqrt(0.5 * m_mean * kn) * (-l) / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
+    m.normal_params = {{"k_1", kn}, {"k_p", 5 * kn}, {"k_c", 0.1 * kn}, {"phi_f", 0.05}, {"gamma_n", gamma}};
+  } else {
+    m.normal_params = {{"k_n", kn}, {"e", p.restitution}};
+  }
+  m.tangential_params = {{"k_t", p.kt_over_kn * kn}, {"mu_s", mu}, {"mu_d", mu}};
+  const bool elastic = rolling_label == "M3_elastic";
+  m.rolling = elastic ? "relative_constant_torque" : rolling_label;
+  if (m.rolling != "none") m.rolling_params = sweep::rolling_params(p, m.rolling, kn, mean_radius);
+  if (elastic) m.rolling_params["use_elastic_force"] = 1.0;
+  return m;
+}
+
+// The sweep's sample preparation (its solver backend: frictionless, rolling none), 256 disks.
+const asmb::Sample& base_sample() {
+  static std::unique_ptr<asmb::Sample> s;
+  if (!s) {
+    const sweep::Preset& p = preset();
+    asmb::PrepConfig c;
+    c.dim = 2;
+    c.n = p.n_particles;
+    c.r_min = psd().r_min;
+    c.r_max = psd().r_max;
+    c.density = p.density;
+    c.boundary = asmb::Boundary::lees_edwards;
+    c.pressure = p.pressure;
+    c.model = model_spec("linear_spring_dashpot", "none", 0.5 * psd().mean_diameter(), 0.0);
+    c.dt_factor = p.dt_fraction;
+    c.seed = p.seed;
+    s = std::make_unique<asmb::Sample>(asmb::prepare_sample(c));
+  }
+  return *s;
+}
+
+// Periodic copies of s, nx × ny (2D).
+asmb::Sample tile(const asmb::Sample& s, int nx, int ny) {
+  asmb::Sample t = s;
+  const Vec3 L = s.hi - s.lo;
+  t.id.clear(); t.x.clear(); t.v.clear(); t.w.clear(); t.radius.clear(); t.density.clear();
+  std::int64_t next = 1;
+  for (int a = 0; a < nx; ++a)
+    for (int b = 0; b < ny; ++b)
+      for (std::size_t q = 0; q < s.size(); ++q) {
+        t.id.push_back(next++);
+        t.x.push_back(s.x[q] + Vec3{a * L.x, b * L.y, 0.0});
+        t.v.push_back(s.v[q]);
+        t.w.push_back(s.w[q]);
+        t.radius.push_back(s.radius[q]);
+        t.density.push_back(s.density[q]);
+      }
+  t.hi = s.lo + Vec3{nx * L.x, ny * L.y, L.z};
+  return t;
+}
+
+const asmb::Sample& sample(int tiles) {
+  static std::map<int, std::unique_ptr<asmb::Sample>> cache;
+  auto& s = cache[tiles];
+  if (!s) s = std::make_unique<asmb::Sample>(tile(base_sample(), tiles, tiles));
+  return *s;
+}
+
+void rolling_law_step(benchmark::State& st, int tiles, const std::string& normal, const std::string& rolling) try {
+  const asmb::Sample& smp = sample(tiles);
+  const sweep::Preset& p = preset();
+  asmb::CaseConfig cfg;
+  cfg.boundary = asmb::Boundary::lees_edwards;
+  cfg.control = asmb::Control::stress_servo;
+  cfg.inertial_number = kInertialNumber;
+  cfg.pressure = p.pressure;
+  cfg.model = model_spec(normal, rolling, 0.5 * smp.mean_diameter(), p.mu);
+  cfg.dt_factor = p.dt_fraction;
+  const asmb::TimeStepInfo ts = asmb::time_step_info(smp, cfg.model.make(), p.pressure, cfg.dt_factor);
+  const double gdot = kInertialNumber * std::sqrt(p.pressure / smp.density[0]) / smp.mean_diameter();
+  cfg.strain_end = kSteps * gdot * ts.dt_default;
+  cfg.output_interval = cfg.strain_end / 10;
+  asmb::CaseResult r;
+  double cpu_seconds = 0;
+  for (auto _ : st) {
+    const double c0 = process_cpu_seconds();
+    r = asmb::run_case(smp, cfg);
+    cpu_seconds = process_cpu_seconds() - c0;
+    st.SetIterationTime(r.timing.wall_seconds / std::max<std::int64_t>(1, r.timing.steps));
+  }
+  const auto& t = r.timing;
+  st.counters["N"] = static_cast<double>(smp.size());
+  st.counters["steps"] = static_cast<double>(t.steps);
+  st.counters["ns_per_particle_step"] = t.particle_steps_per_s > 0 ? 1e9 / t.particle_steps_per_s : NAN;
+  // CPU time of the whole case (its set-up included: one neighbour build and force evaluation,
+  // below 1 % of the run) per particle-step: on a shared, loaded machine the wall time also
+  // counts the time the process waited for a core, its CPU time does not
+  st.counters["cpu_ns_per_particle_step"] = 1e9 * cpu_seconds / (static_cast<double>(smp.size()) * static_cast<double>(t.steps));
+  st.counters["ns_per_contact"] = t.ns_per_contact;
+  st.counters["contacts_per_particle"] = t.contacts_per_particle;
+  st.counters["fast_path"] = r.fast_path ? 1.0 : 0.0;
+  st.counters["status_ok"] = r.status == asmb::CaseStatus::ok ? 1.0 : 0.0;
+} catch (const std::exception& ex) {
+  st.SkipWithError(ex.what());
+}
+
+const bool registered = [] {
+  const char* rolling[] = {"spin_torque_total_force", "spin_torque_elastic_force", "relative_constant_torque", "M3_elastic",
+                           "kuhn_bagi_spring",        "luding_spring",             "contact_point_spring",     "epsd",
+                           "none"};
+  for (int tiles : {1, 3}) {
+    for (const char* normal : {"linear_spring_dashpot", "luding_adhesive"}) {
+      for (const char* r : rolling) {
+        const std::string label = sweep::seed_label(r).empty() ? std::string(r) : sweep::seed_label(r);
+        const std::string name = "rolling_laws/2d_lees_edwards/N:" + std::to_string(256 * tiles * tiles) + "/normal:" +
+                                 normal + "/rolling:" + label;
+        const std::string nm = normal, rl = r;
+        benchmark::RegisterBenchmark(name.c_str(), [tiles, nm, rl](benchmark::State& st) { rolling_law_step(st, tiles, nm, rl); })
+            ->UseManualTime()
+            ->Iterations(1)
+            ->Unit(benchmark::kMicrosecond);
+      }
+    }
+  }
+  return true;
+}();
+
+}  // namespace
+}  // namespace rollbench::bench
