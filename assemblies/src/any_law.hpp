@@ -126,33 +126,44 @@ decltype(auto) with_law_of(LawList<L0, L...>, const Variant& v, F&& f) {
   }
 }
 
-// Call f(model) once with the run's ContactModel. Fast path (above): the model's own laws. Any
-// other combination (Hertz–Mindlin, the rolling laws outside the comparison, twisting) keeps
-// the dispatch it had before the fast path grew: linear normal and `none`, `luding_spring`,
-// `epsd` rolling as dedicated types, every other law of a kind through AnyLaw — 16 model types,
-// 3 of which are fast-path types as well; 29 per dimension in all.
+// The step loops are compiled in four files (run_case_{2d,3d}{_fast,}.cpp) so that a parallel
+// build compiles them side by side: the fast path's and the other combinations', per dimension.
+
+// Fast path (above): call f(model) once with the run's ContactModel of its own laws. Requires
+// on_fast_path(c).
 template <class F>
-decltype(auto) dispatch_model(const ModelChoice& c, F&& f) {
+decltype(auto) dispatch_fast_path(const ModelChoice& c, F&& f) {
   const auto& tang = std::get<TangentialSpringDashpotSlider>(c.tangential);
-  if (on_fast_path(c)) {
-    return with_law_of(FastNormalLaws{}, c.normal, [&](const auto& normal) -> decltype(auto) {
-      return with_law_of(FastRollingLaws{}, c.rolling, [&](const auto& rolling) -> decltype(auto) {
-        return with_law_of(FastTwistingLaws{}, c.twisting, [&](const auto& twisting) -> decltype(auto) {
-          using N = std::decay_t<decltype(normal)>;
-          using R = std::decay_t<decltype(rolling)>;
-          using W = std::decay_t<decltype(twisting)>;
-          return f(ContactModel<N, TangentialSpringDashpotSlider, R, W>{normal, tang, rolling, twisting});
-        });
+  return with_law_of(FastNormalLaws{}, c.normal, [&](const auto& normal) -> decltype(auto) {
+    return with_law_of(FastRollingLaws{}, c.rolling, [&](const auto& rolling) -> decltype(auto) {
+      return with_law_of(FastTwistingLaws{}, c.twisting, [&](const auto& twisting) -> decltype(auto) {
+        using N = std::decay_t<decltype(normal)>;
+        using R = std::decay_t<decltype(rolling)>;
+        using W = std::decay_t<decltype(twisting)>;
+        return f(ContactModel<N, TangentialSpringDashpotSlider, R, W>{normal, tang, rolling, twisting});
       });
     });
-  }
+  });
+}
+
+// Every other combination (Hertz–Mindlin, the rolling laws outside the comparison, twisting):
+// call f(model) once with the dispatch it had before the fast path grew — linear normal and
+// `none`, `luding_spring`, `epsd` rolling as dedicated types, every other law of a kind through
+// AnyLaw. 3D: 16 model types (3 of them fast-path types as well: compiled once, with the fast
+// path); 2D (WithTwisting = false: run_case refuses a twisting law for disks) 8. With the fast
+// path's 16: 29 step loops in 3D, 21 in 2D (16 in each before).
+template <bool WithTwisting, class F>
+decltype(auto) dispatch_other(const ModelChoice& c, F&& f) {
+  const auto& tang = std::get<TangentialSpringDashpotSlider>(c.tangential);
   auto with_twist = [&](const auto& normal, const auto& rolling) -> decltype(auto) {
     using N = std::decay_t<decltype(normal)>;
     using R = std::decay_t<decltype(rolling)>;
-    if (std::holds_alternative<NoTwisting>(c.twisting))
-      return f(ContactModel<N, TangentialSpringDashpotSlider, R, NoTwisting>{normal, tang, rolling, NoTwisting{}});
-    return f(ContactModel<N, TangentialSpringDashpotSlider, R, AnyLaw<TwistingLaw>>{normal, tang, rolling,
-                                                                                    AnyLaw<TwistingLaw>{c.twisting}});
+    if constexpr (WithTwisting) {
+      if (!std::holds_alternative<NoTwisting>(c.twisting))
+        return f(ContactModel<N, TangentialSpringDashpotSlider, R, AnyLaw<TwistingLaw>>{normal, tang, rolling,
+                                                                                        AnyLaw<TwistingLaw>{c.twisting}});
+    }
+    return f(ContactModel<N, TangentialSpringDashpotSlider, R, NoTwisting>{normal, tang, rolling, std::get<NoTwisting>(c.twisting)});
   };
   auto with_rolling = [&](const auto& normal) -> decltype(auto) {
     if (const auto* r = std::get_if<NoRolling>(&c.rolling)) return with_twist(normal, *r);

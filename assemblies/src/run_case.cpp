@@ -51,8 +51,12 @@ CaseResult run_case(const Sample& sample, const CaseConfig& cfg, const CaseObser
   if (sample.dim == 2 && !std::holds_alternative<NoTwisting>(model.twisting))
     throw InputError("case config: twisting law '" + std::string(TwistingLaws::info_of(model.twisting).name) +
                      "' in 2D: the twisting part ω_rel·n vanishes for disks in the plane; use 'none'");
-  if (sample.dim == 2) return run_dim<2>(model, sample, cfg, observer, ts, dt, gdot, P0);
-  return run_dim<3>(model, sample, cfg, observer, ts, dt, gdot, P0);
+  const bool fast = detail::on_fast_path(model);
+  if (sample.dim == 2)
+    return fast ? run_dim<2, true>(model, sample, cfg, observer, ts, dt, gdot, P0)
+                : run_dim<2, false>(model, sample, cfg, observer, ts, dt, gdot, P0);
+  return fast ? run_dim<3, true>(model, sample, cfg, observer, ts, dt, gdot, P0)
+              : run_dim<3, false>(model, sample, cfg, observer, ts, dt, gdot, P0);
 }
 
 }  // namespace rollbench::assemblies

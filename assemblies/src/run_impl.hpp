@@ -345,7 +345,9 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
 
 }  // namespace detail
 
-template <int DIM>
+// The step loops of one dimension: the fast path's (FastPath, run_case_{2d,3d}_fast.cpp) or the
+// other combinations' (run_case_{2d,3d}.cpp).
+template <int DIM, bool FastPath>
 CaseResult run_dim(const ModelChoice& model, const Sample& sample, const CaseConfig& cfg, const CaseObserver& observer,
                    const TimeStepInfo& ts, double dt, double gdot, double P0);
 
