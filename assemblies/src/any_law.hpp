@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 #include <type_traits>
 #include <variant>
 
@@ -149,13 +150,14 @@ decltype(auto) dispatch_fast_path(const ModelChoice& c, F&& f) {
 // Every other combination (Hertz–Mindlin, the rolling laws outside the comparison, twisting):
 // call f(model) once with the dispatch it had before the fast path grew — linear normal and
 // `none`, `luding_spring`, `epsd` rolling as dedicated types, every other law of a kind through
-// AnyLaw. 3D: 16 model types (3 of them fast-path types as well: compiled once, with the fast
-// path); 2D (WithTwisting = false: run_case refuses a twisting law for disks) 8. With the fast
-// path's 16: 29 step loops in 3D, 21 in 2D (16 in each before).
-template <bool WithTwisting, class F>
-decltype(auto) dispatch_other(const ModelChoice& c, F&& f) {
+// AnyLaw: 13 model types in 3D (16 less the 3 fast-path types, which never come here and are
+// not compiled twice), 5 in 2D (WithTwisting = false: run_case refuses a twisting law for
+// disks). With the fast path's 16: 29 step loops in 3D and 21 in 2D (16 each before). Result is
+// f's result type (given, so that no fast-path type is instantiated here to deduce it).
+template <bool WithTwisting, class Result, class F>
+Result dispatch_other(const ModelChoice& c, F&& f) {
   const auto& tang = std::get<TangentialSpringDashpotSlider>(c.tangential);
-  auto with_twist = [&](const auto& normal, const auto& rolling) -> decltype(auto) {
+  auto with_twist = [&](const auto& normal, const auto& rolling) -> Result {
     using N = std::decay_t<decltype(normal)>;
     using R = std::decay_t<decltype(rolling)>;
     if constexpr (WithTwisting) {
@@ -163,9 +165,13 @@ decltype(auto) dispatch_other(const ModelChoice& c, F&& f) {
         return f(ContactModel<N, TangentialSpringDashpotSlider, R, AnyLaw<TwistingLaw>>{normal, tang, rolling,
                                                                                         AnyLaw<TwistingLaw>{c.twisting}});
     }
-    return f(ContactModel<N, TangentialSpringDashpotSlider, R, NoTwisting>{normal, tang, rolling, std::get<NoTwisting>(c.twisting)});
+    using M = ContactModel<N, TangentialSpringDashpotSlider, R, NoTwisting>;
+    if constexpr (is_fast_model<M>)
+      throw std::logic_error("dispatch_other: a fast-path combination (dispatch_fast_path runs it)");
+    else
+      return f(M{normal, tang, rolling, std::get<NoTwisting>(c.twisting)});
   };
-  auto with_rolling = [&](const auto& normal) -> decltype(auto) {
+  auto with_rolling = [&](const auto& normal) -> Result {
     if (const auto* r = std::get_if<NoRolling>(&c.rolling)) return with_twist(normal, *r);
     if (const auto* r = std::get_if<LudingSpring>(&c.rolling)) return with_twist(normal, *r);
     if (const auto* r = std::get_if<Epsd>(&c.rolling)) return with_twist(normal, *r);

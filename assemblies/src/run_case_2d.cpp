@@ -7,7 +7,7 @@ namespace rollbench::assemblies {
 template <>
 CaseResult run_dim<2, false>(const ModelChoice& model, const Sample& sample, const CaseConfig& cfg, const CaseObserver& observer,
                              const TimeStepInfo& ts, double dt, double gdot, double P0) {
-  return detail::dispatch_other<false>(model, [&](const auto& m) { return detail::run_impl<2>(m, sample, cfg, observer, ts, dt, gdot, P0); });
+  return detail::dispatch_other<false, CaseResult>(model, [&](const auto& m) { return detail::run_impl<2>(m, sample, cfg, observer, ts, dt, gdot, P0); });
 }
 
 }  // namespace rollbench::assemblies
