@@ -90,9 +90,11 @@ inline constexpr bool in_list<Law, LawList<L...>> = (std::is_same_v<Law, L> || .
 // written with selects (law.hpp), so GCC 12 vectorises the loop for each of them: checked with
 // -fopt-info-vec-optimized on evaluate_chunk<false> and <true> for all 16 combinations (every
 // loop GCC distributes it into is vectorised with 64-byte vectors; a `&&` in luding_adhesive
-// had left part of it scalar, 2.6× slower). Their cost per particle-step against Model 5's is
+// had left part of it scalar, 2.6× slower); assemblies/tools/check_fast_path_vectorised.sh
+// repeats that check. Their cost per particle-step against Model 5's is
 // benchmarks/bench_rolling_laws.cpp. A law added here costs a step-loop instantiation per
-// dimension and per law of the other lists (measured: ~4 s of compile time each).
+// dimension and per law of the other lists (measured on an idle core: 4.4 s of compile time
+// each in 2D, 5.7 s in 3D).
 using FastNormalLaws = LawList<LinearSpringDashpot, LudingAdhesive>;
 using FastRollingLaws = LawList<NoRolling, SpinTorqueTotalForce, SpinTorqueElasticForce, RelativeConstantTorque,
                                 KuhnBagiSpring, LudingSpring, ContactPointSpring, Epsd>;
