@@ -223,6 +223,7 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
   res.dt = dt;
   res.t_c = ts.t_c;
   res.shear_rate = gdot;
+  res.fast_path = is_fast_model<Model>;
   const double d_mean = s.mean_diameter();
   double rho_mean = 0;
   for (double r : s.density) rho_mean += r;
@@ -380,7 +381,9 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
 
 }  // namespace detail
 
-template <int DIM>
+// The step loops of one dimension: the fast path's (FastPath, run_case_{2d,3d}_fast.cpp) or the
+// other combinations' (run_case_{2d,3d}.cpp).
+template <int DIM, bool FastPath>
 CaseResult run_dim(const ModelChoice& model, const Sample& sample, const CaseConfig& cfg, const CaseObserver& observer,
                    const TimeStepInfo& ts, double dt, double gdot, double P0);
 
