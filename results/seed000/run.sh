@@ -3,6 +3,7 @@
 #   results/seed000/run.sh            build, then run (or resume) the `decisive` preset in this
 #                                     folder, committing every finished case as it finishes
 #   results/seed000/run.sh --no-commit   the same without git commits
+#   ROLLBENCH_JOBS=1 results/seed000/run.sh   one case at a time (default: one per core)
 # The sweep folder is results/seed000/sweep (plan.json, samples/, cases/, tables); the decision
 # (verdict.csv, verdict.md, did_packings.csv, seed_000_claims.csv, plots/) is copied up into
 # results/seed000/. A fresh clone resumes from the committed cases (`--resume` recomputes only
@@ -15,9 +16,12 @@ repo="$(cd "$here/../.." && pwd)"
 commit_results=1
 [[ "${1:-}" == "--no-commit" ]] && commit_results=0
 "$repo/run.sh" build
-bin="${ROLLBENCH_BUILD_DIR:-$repo/build}/app/rollbench"
+# the run's binary is frozen at its start: a rebuild of the tree while it runs changes nothing
+bin="$(mktemp -d)/rollbench"
+cp "${ROLLBENCH_BUILD_DIR:-$repo/build}/app/rollbench" "$bin"
+jobs="${ROLLBENCH_JOBS:-$(nproc)}"   # cases run concurrently (default: one per core)
 export ROLLBENCH_COMMIT="$(git -C "$repo" rev-parse HEAD)$(git -C "$repo" diff --quiet HEAD -- . ':!results' || echo '+uncommitted')"
-cmd="rollbench sweep --preset decisive --out results/seed000/sweep --resume --jobs $(nproc) --quiet"
+cmd="rollbench sweep --preset decisive --out results/seed000/sweep --resume --jobs $jobs --quiet"
 sweep="$here/sweep"
 publish() {  # the decision of the cases finished so far, copied up next to RUN.md
   "$bin" sweep --preset decisive --out "$sweep" --tables-only >/dev/null 2>&1 || return 0
@@ -41,7 +45,7 @@ commit_now() {  # commit only this folder (other work in the tree is left alone)
   echo "- $start: \`$cmd\` at commit $ROLLBENCH_COMMIT on $machine (started)"
 } >> "$here/RUN.md"
 cd "$repo"
-"$bin" sweep --preset decisive --out "$sweep" --resume --jobs "$(nproc)" --quiet &
+"$bin" sweep --preset decisive --out "$sweep" --resume --jobs "$jobs" --quiet &
 pid=$!
 trap 'kill $pid 2>/dev/null' INT TERM
 while kill -0 $pid 2>/dev/null; do
