@@ -120,6 +120,22 @@ double torque_scale(const TorqueOutput& a) {
   return s > 0.0 ? s : 1e-300;
 }
 
+// a law whose State is used for the energy booking only (the sign laws, law.hpp)
+template <class L>
+constexpr bool books_only() {
+  if constexpr (requires { L::state_books_only; }) {
+    return L::state_books_only;
+  } else {
+    return false;
+  }
+}
+
+// a law with a history that shapes its torque (not empty, not booking-only)
+template <class L>
+constexpr bool has_history() {
+  return !std::is_empty_v<typename L::State> && !books_only<L>();
+}
+
 template <class L>
 class TorqueLaw : public ::testing::Test {};
 TYPED_TEST_SUITE(TorqueLaw, TorqueLawTypes, LawNames);
@@ -134,7 +150,7 @@ TYPED_TEST(TorqueLaw, BoundedFiniteAndPassiveOnRandomKinematics) {
   std::mt19937_64 rng(20261213);
   typename L::State s{};
   NormalPick::State ns{};
-  long n_negative_power = 0, n_over = 0, n_nonfinite = 0, n_active = 0;
+  long n_negative_power = 0, n_over = 0, n_nonfinite = 0, n_active = 0, n_state_changed = 0;
   double worst_over = 0.0;
   for (int step = 0; step < 100000; ++step) {
     const Family fam = family_of(step);
@@ -144,7 +160,19 @@ TYPED_TEST(TorqueLaw, BoundedFiniteAndPassiveOnRandomKinematics) {
     const NormalPick normal(step % 3);
     if (step % 50 == 0) ns = {};
     const NormalOutput fn = normal.evaluate(k, ns);
+    // a sign law's State only books (law.hpp): its torque must not depend on it, and its
+    // passivity is that of one kick (the trapezoid of arbitrary unrelated kicks is not: a
+    // reversal of a falling torque books ½(M − M_prev)|ω| < 0, which the integrator's energy
+    // does too), so it is checked from a fresh state
+    typename L::State carried = s;
+    const TorqueOutput out_carried = law.evaluate(k, fn, carried);
+    if constexpr (books_only<L>()) s = {};
     const TorqueOutput out = law.evaluate(k, fn, s);
+    if constexpr (books_only<L>()) {
+      if (!(out.torque_i == out_carried.torque_i) || !(out.torque_j == out_carried.torque_j))
+        if (++n_state_changed < 5) ADD_FAILURE() << "a booking-only state changed the torque at step " << step;
+      s = carried;
+    }
     const bool finite = is_finite(out.torque_i) && is_finite(out.torque_j) && std::isfinite(out.power_dissipated) &&
                         std::isfinite(out.stored_energy) && !std::isnan(out.max_torque);
     if (!finite) {
@@ -172,6 +200,7 @@ TYPED_TEST(TorqueLaw, BoundedFiniteAndPassiveOnRandomKinematics) {
     }
   }
   EXPECT_EQ(n_nonfinite, 0);
+  EXPECT_EQ(n_state_changed, 0);
   EXPECT_EQ(n_over, 0) << "worst relative excess over max_torque " << worst_over;
   if constexpr (!passive_any_radii<L>()) {
     // expected verdict measured: energy is fed in on a share of the unequal-radii contacts
@@ -378,7 +407,7 @@ TYPED_TEST(TorqueLaw, HistoryProjectionKeepsLength) {
     for (int step = 0; step < 200000; ++step) {
       const auto k = p.kinematics(dt);
       const TorqueOutput out = law.evaluate(k, LinearSpringDashpot{}.evaluate(k, ls), s);
-      if constexpr (std::is_empty_v<typename L::State>) break;  // nothing to preload
+      if constexpr (!has_history<L>()) break;  // nothing to preload
       ASSERT_FALSE(out.slipping) << "the preload must stay below the limit";
       if (norm(out.torque_i) >= 0.3 * out.max_torque) break;
     }
@@ -401,9 +430,9 @@ TYPED_TEST(TorqueLaw, HistoryProjectionKeepsLength) {
       const Vec3 h = *history_vector(s);
       EXPECT_LE(std::abs(dot(h, k.n)), 1e-12 * L0) << "history left the tangent plane";
       EXPECT_LE(std::abs(norm(h) - L0), 1e-12 * L0) << "history changed length: " << norm(h) << " vs " << L0;
-      if (L::info.kind == LawKind::rolling && L0 == 0.0 && !std::is_empty_v<typename L::State>)
+      if (L::info.kind == LawKind::rolling && L0 == 0.0 && has_history<L>())
         ADD_FAILURE() << "the preload did not load the rolling history";
-    } else if constexpr (!std::is_empty_v<typename L::State>) {
+    } else if constexpr (has_history<L>()) {
       // a scalar history along n (twisting laws): unchanged when the pair turns at rest
       EXPECT_EQ(std::memcmp(&before, &s, sizeof s), 0) << "scalar history changed by a turn at rest";
     }
@@ -471,8 +500,9 @@ TYPED_TEST(TorqueLaw, EnergyLedgerStepByStep) {
     std::printf("[ledger] %-28s %-8s |W| %.4g J  mismatch %.4g / %.4g J (dt, dt/2)  defect %.4g J\n",
                 std::string(L::info.name).c_str(), sliding ? "sliding" : "rolling", a.work_abs, a.mismatch, b.mismatch,
                 a.defect);
-    if constexpr (std::is_empty_v<typename L::State>) {
-      // no stored energy: every joule of work is dissipated, exactly, in each step
+    if constexpr (!has_history<L>()) {
+      // no stored energy: every joule of work is dissipated, exactly, in each step (a sign law
+      // books the trapezoid of its kicks, which is what W above counts for it)
       EXPECT_LE(std::abs(a.mismatch), 1e-12 * (a.work_abs + 1e-300)) << "history-free ledger must close exactly";
     } else {
       // first-order convergence of the residual (ratio 1/2 when halving Δt; ±0.1 for the

@@ -164,6 +164,62 @@ TEST(BallOnPlane, ConstantTorqueStopTimeWithinOnePercent) {
   }
 }
 
+// Sign laws (M1–M3, Ai model A) on a ball started in pure rolling: it stops at t_ref and then
+// chatters about rest (its spin flips with the torque). The driver's energy is exact up to the
+// scheme's own error (symplectic Euler: the torque's work is the mean of the torques at the two
+// ends of a rotation increment, law.hpp), so the ledger must close once the booking is the work
+// of the kicks; the earlier booking M|ω|Δt counted every flip as dissipated. Measured figures
+// (Δt = t_c/50, 1.5 t_ref of chatter after the stop) are printed; the tolerances:
+// - over the chatter window the energy stays at the chatter's scale: the rolling dissipation
+//   booked there is at most 10 × ½ I ω_c² with ω_c = M Δt/I (one kick's spin);
+// - the whole run's ledger closes to 1e-4 of the initial kinetic energy (the normal oscillation's
+//   first-order dashpot and slider terms, two_particle.hpp);
+// - a chattering contact is not "at its limit": its torque reverses, so the fraction of chatter
+//   steps counted mobilised is below 0.1 (it was 1 when "mobilised" meant |ω| > 0).
+TEST(BallOnPlane, SignLawsBookTheWorkOfTheKicksNotTheChatter) {
+  const double t_ref = 7 * ref().v0 / (5 * ref().mu_r * ref().g);
+  for (const std::string law :
+       {"constant_directional_torque", "relative_constant_torque", "spin_torque_total_force", "spin_torque_elastic_force"}) {
+    const auto cases = build_cases({law});
+    BallConfig c;
+    c.v0 = ref().v0;
+    c.delta0 = make_sphere({}, ref().R, ref().rho).m * ref().g / ref().k_n;
+    c.dt = ref().t_contact() / 50;
+    BallResult stop, end;
+    c.t_end = 1.5 * t_ref;
+    visit_case(cases.at(0), ContactChoice{}, false, [&](const auto& model) { stop = run_ball(model, c); });
+    c.t_end = 3.0 * t_ref;
+    c.record_every = 1;
+    visit_case(cases.at(0), ContactChoice{}, false, [&](const auto& model) { end = run_ball(model, c); });
+    ASSERT_TRUE(stop.stopped) << law;
+    const double M = std::abs(stop.last.max_roll);
+    const double w_c = M * c.dt / end.inertia;
+    const double e_chatter = 0.5 * end.inertia * w_c * w_c;
+    const double chatter_diss = end.ledger.dissipated.rolling - stop.ledger.dissipated.rolling;
+    // the chatter, and what M|ω|Δt would have booked for it
+    long n_window = 0, n_mobilised = 0, n_flips = 0;
+    double naive = 0.0, prev_q = 0.0;
+    for (const auto& s : end.trace)
+      if (s.t > 1.5 * t_ref) {
+        ++n_window;
+        n_mobilised += s.rolling_slipping ? 1 : 0;
+        n_flips += s.roll_torque * prev_q < 0.0 ? 1 : 0;
+        prev_q = s.roll_torque;
+        naive += std::abs(s.roll_torque * s.spin) * c.dt;
+      }
+    const double mobilised = double(n_window > 0 ? n_mobilised : 1) / double(std::max(n_window, 1L));
+    const double imbalance = end.ledger.imbalance() / end.ledger.kinetic0;
+    std::printf("[sign-law booking] %s: chatter-window rolling dissipation %.3e J (chatter scale %.3e J), "
+                "run ledger imbalance %.2e of KE0, mobilised fraction in chatter %.4f; %ld torque reversals in %ld "
+                "steps, M|w|dt over them %.3e J\n",
+                law.c_str(), chatter_diss, e_chatter, imbalance, mobilised, n_flips, n_window, naive);
+    EXPECT_GT(n_flips, n_window / 4) << law << ": the ball must chatter for this test to mean anything";
+    EXPECT_LE(std::abs(chatter_diss), 10 * e_chatter) << law;
+    EXPECT_LE(std::abs(imbalance), 1e-4) << law;
+    EXPECT_LT(mobilised, 0.1) << law;
+  }
+}
+
 // B worked example: R = 0.01 m, ρ = 2500 kg/m³, μ = 0.5, μ_r = 0.1, v0 = 1 m/s: launched sliding,
 // t1 = 0.06796 s, v1 = 0.66667 m/s, x1 = 0.05663 m, stop at 1.01937 s after 0.37377 m; started in
 // pure rolling, stop at 1.42712 s after 0.71356 m. Reproduced by the constant-torque law within

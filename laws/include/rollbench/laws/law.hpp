@@ -84,17 +84,38 @@ struct TorqueOutput {
   bool slipping = false;        // the law is at its limit (fully mobilised)
 };
 
+// Energy bookkeeping of the sign laws (Models 1–3, Ai model A). Their torque has no history,
+// but the work it does in the leapfrog is that of the kick it is applied in: torque q_n moves
+// ω from ω_{n−½} to ω_{n+½}, and the rotational kinetic energy changes by q_n·½(ω_{n−½} +
+// ω_{n+½})Δt. Summed over steps that is Σ ½(q_{n−1} + q_n)·ω_{n−½}Δt: the law at step n,
+// which sees ω_{n−½}, books the mean of the previous and the present torque times its
+// rotation, −½(q_prev + q)·ωΔt. The State holds q_prev and nothing else: it never changes the
+// torque (`state_books_only`). While a spin chatters (ω flips each step, q_prev = −q) the
+// booking is zero — the kick returns what the previous kick took; the earlier booking M|ω|Δt
+// counted every flip as dissipated. A step that reverses a torque of falling magnitude books a
+// negative power ½(M − M_prev)|ω|: energy the discrete scheme puts back, booked as it happens.
+// A contact's first step books half its kick (q_prev = 0) and its last half kick is never
+// booked: one O(M|ω|Δt) term per contact event.
+// "At its limit" (`slipping`, the mobilised fraction) for a sign law: its torque kept its
+// direction from the previous step (q_prev·q > 0) — the particle is rolling against the torque,
+// not chattering about rest.
+inline double sign_law_booked_power(const Vec3& q_prev, const Vec3& q, const Vec3& w) {
+  return -0.5 * dot(q_prev + q, w);
+}
+
 // A torque of constant magnitude M against the relative rolling spin: q_i = −M ω̂_rel,t,
-// q_j = −q_i (Model 3 and Ai et al. model A differ only in M). Every bit of its work is
-// dissipated: power M |ω_rel,t| ≥ 0. At zero spin the torque is zero (no static state).
-inline TorqueOutput constant_torque_against_rolling(double M, const ContactKinematics& k) {
+// q_j = −q_i (Model 3 and Ai et al. model A differ only in M); `q_prev` is q_i of the previous
+// step (the booking above; its power on the pair is q_i·(ω_i − ω_j)). At zero spin the torque is
+// zero (no static state).
+inline TorqueOutput constant_torque_against_rolling(double M, const ContactKinematics& k, Vec3& q_prev) {
   TorqueOutput out;
   // q_i = −M ω̂_rel,t
   out.torque_i = -M * unit_or_zero(k.w_rel_t);
   out.torque_j = -out.torque_i;
-  out.power_dissipated = M * norm(k.w_rel_t);
+  out.power_dissipated = sign_law_booked_power(q_prev, out.torque_i, k.w_rel);
   out.max_torque = M;
-  out.slipping = norm2(k.w_rel_t) > 0.0;
+  out.slipping = dot(q_prev, out.torque_i) > 0.0;
+  q_prev = out.torque_i;
   return out;
 }
 

@@ -6,11 +6,12 @@
 // with R* the reduced lever-arm radius of kinematics.hpp (laws.md §1; Holmes's "rolling radius"
 // r_i r_j/(r_i + r_j) with corrected radii) and F_n the total normal force. Equals Model 3
 // (`relative_constant_torque`) with μ'_r = μ_r R*.
-// Parameters: mu_r (−). State: none.
+// Parameters: mu_r (−). State: the previous torque, for the energy booking only (law.hpp).
 // Expected verdicts (laws.md §6): objective; torque magnitude rate independent, response not;
 // no static state (the torque flips with the sign of a vanishing spin: chatter); rectangular
 // loop 4 M_m θ_a.
-// Energy: all work is dissipated, power = μ_r R* |F_n| |ω_rel,t| ≥ 0.
+// Energy: all work is dissipated; booked as the work of the leapfrog kick, −½(q_prev + q)·ω_rel Δt
+// (law.hpp): μ_r R* |F_n| |ω_rel,t| in steady rolling, zero over a chatter (its net work).
 #pragma once
 
 #include <cmath>
@@ -23,7 +24,7 @@ struct ConstantDirectionalTorque {
   static constexpr LawInfo info{
       "constant_directional_torque", LawKind::rolling, "constant torque against the relative rolling spin (Ai model A)",
       "Ai et al. 2011 model A; Holmes et al. 2016 (seed 002) eqs. 4-6; laws.md §4",
-      "q_i = −μ_r R* |F_n| ω̂_rel,t, q_j = −q_i", "none",
+      "q_i = −μ_r R* |F_n| ω̂_rel,t, q_j = −q_i", "q_prev (N·m, booking only)",
       "objective; no static state (chatter); rectangle loop 4 M_m θ_a"};
   struct Params {
     double mu_r = 0.1;  // rolling friction coefficient, −
@@ -31,15 +32,21 @@ struct ConstantDirectionalTorque {
       return std::array{nonneg("mu_r", &Params::mu_r, "-", "rolling friction coefficient (lever arm R*)")};
     }
   };
-  struct State {};
+  // q_i of the previous step, for the energy booking only (law.hpp): never changes the torque
+  struct State {
+    Vec3 q_prev;  // N·m
+  };
+  static constexpr bool state_books_only = true;
+  // i ↔ j: the torque on the new i is the old q_j = −q_i
+  static State swapped(const State& s) { return {-1.0 * s.q_prev}; }
   Params p;
   ConstantDirectionalTorque() = default;
   explicit ConstantDirectionalTorque(const Params& params) : p(params) { validate_params(info.name, p); }
 
-  TorqueOutput evaluate(const ContactKinematics& k, const NormalOutput& fn, State&) const {
+  TorqueOutput evaluate(const ContactKinematics& k, const NormalOutput& fn, State& s) const {
     const double M = p.mu_r * k.R_star * std::abs(fn.f);
     // q_i = −μ_r R* |F_n| ω̂_rel,t
-    return constant_torque_against_rolling(M, k);
+    return constant_torque_against_rolling(M, k, s.q_prev);
   }
 };
 

@@ -4,11 +4,12 @@
 // length. The seed's text is cut inside this definition, so whether F_n is the total or the
 // elastic normal force is not shown: the total force is taken (as Model 1), the elastic one
 // is the switch `use_elastic_force` (laws.md §4).
-// Parameters: mu_r_len (m), use_elastic_force (switch). State: none.
+// Parameters: mu_r_len (m), use_elastic_force (switch). State: the previous torque, for the energy booking only (law.hpp).
 // Expected verdicts (laws.md §6): objective; the torque magnitude is rate independent but the
 // response is not; no static state (the torque flips with the sign of a vanishing spin, so a
 // particle at rest chatters); rectangular loop 4 M_m θ_a.
-// Energy: all work is dissipated, power = μ'_r |F_n| |ω_rel,t| ≥ 0.
+// Energy: all work is dissipated; booked as the work of the leapfrog kick, −½(q_prev + q)·ω_rel Δt
+// (law.hpp): μ'_r |F_n| |ω_rel,t| in steady rolling, zero over a chatter (its net work).
 #pragma once
 
 #include <cmath>
@@ -21,7 +22,7 @@ struct RelativeConstantTorque {
   static constexpr LawInfo info{
       "relative_constant_torque", LawKind::rolling, "Model 3: constant torque against the relative rolling spin",
       "seed 000 eq. (3) (cut; total normal force assumed, laws.md §4)", "q_i = −μ'_r |F_n| ω̂_rel,t, q_j = −q_i",
-      "none", "objective; no static state (chatter); rectangle loop 4 M_m θ_a"};
+      "q_prev (N·m, booking only)", "objective; no static state (chatter); rectangle loop 4 M_m θ_a"};
   struct Params {
     double mu_r_len = 1e-4;        // rolling friction length μ'_r, m
     double use_elastic_force = 0;  // 1: |F_n^el| in place of the total |F_n|
@@ -31,16 +32,22 @@ struct RelativeConstantTorque {
                                      "use the elastic normal force instead of the total one")};
     }
   };
-  struct State {};
+  // q_i of the previous step, for the energy booking only (law.hpp): never changes the torque
+  struct State {
+    Vec3 q_prev;  // N·m
+  };
+  static constexpr bool state_books_only = true;
+  // i ↔ j: the torque on the new i is the old q_j = −q_i
+  static State swapped(const State& s) { return {-1.0 * s.q_prev}; }
   Params p;
   RelativeConstantTorque() = default;
   explicit RelativeConstantTorque(const Params& params) : p(params) { validate_params(info.name, p); }
 
-  TorqueOutput evaluate(const ContactKinematics& k, const NormalOutput& fn, State&) const {
+  TorqueOutput evaluate(const ContactKinematics& k, const NormalOutput& fn, State& s) const {
     const double F = std::abs(p.use_elastic_force != 0.0 ? fn.f_elastic : fn.f);
     const double M = p.mu_r_len * F;
     // q_i = −μ'_r |F_n| ω̂_rel,t
-    return constant_torque_against_rolling(M, k);
+    return constant_torque_against_rolling(M, k, s.q_prev);
   }
 };
 

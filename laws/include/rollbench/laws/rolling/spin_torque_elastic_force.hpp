@@ -5,11 +5,12 @@
 //   q_i = −μ'_r |F_n^el| ω̂_i,   q_j = −μ'_r |F_n^el| ω̂_j
 // μ'_r has the dimension of length; F_n^el is the elastic normal force only. Each particle is
 // braked on its own spin (q_j ≠ −q_i); a wall (R_j = ∞, ω_j = 0) takes no torque.
-// Parameters: mu_r_len (m). State: none.
+// Parameters: mu_r_len (m). State: the previous torques, for the energy booking only (law.hpp).
 // Expected verdicts (laws.md §6): NOT objective (a pair in rigid rotation Ω is braked by
 // −μ'_r |F_n^el| Ω̂ on each particle); no static state (chatter); rate and Δt dependent;
 // rectangular loop.
-// Energy: all work is dissipated, power = μ'_r |F_n^el| (|ω_i| + |ω_j|) ≥ 0.
+// Energy: all work is dissipated; booked as the work of the leapfrog kicks, −½(q_prev + q)·ω on
+// each particle (law.hpp): μ'_r |F_n^el| (|ω_i| + |ω_j|) in steady rolling, zero over a chatter.
 #pragma once
 
 #include <cmath>
@@ -22,7 +23,7 @@ struct SpinTorqueElasticForce {
   static constexpr LawInfo info{
       "spin_torque_elastic_force", LawKind::rolling,
       "Model 2: constant torque against each particle's spin, elastic force, friction length",
-      "seed 000 eq. (2); laws.md §4 M2", "q_i = −μ'_r |F_n^el| ω̂_i, q_j = −μ'_r |F_n^el| ω̂_j (wall: q_j = 0)", "none",
+      "seed 000 eq. (2); laws.md §4 M2", "q_i = −μ'_r |F_n^el| ω̂_i, q_j = −μ'_r |F_n^el| ω̂_j (wall: q_j = 0)", "q_i, q_j of the previous step (N·m, booking only)",
       "not objective (brakes rigid rotation); no static state (chatter); rate and Δt dependent; rectangle loop"};
   struct Params {
     double mu_r_len = 1e-4;  // rolling friction length μ'_r, m
@@ -30,25 +31,31 @@ struct SpinTorqueElasticForce {
       return std::array{nonneg("mu_r_len", &Params::mu_r_len, "m", "rolling friction length mu'_r")};
     }
   };
-  struct State {};
+  // each particle's torque of the previous step, for the energy booking only (law.hpp): never
+  // changes the torque
+  struct State {
+    Vec3 q_i, q_j;  // N·m
+  };
+  static constexpr bool state_books_only = true;
+  // i ↔ j: the particles' torques change places
+  static State swapped(const State& s) { return {s.q_j, s.q_i}; }
   Params p;
   SpinTorqueElasticForce() = default;
   explicit SpinTorqueElasticForce(const Params& params) : p(params) { validate_params(info.name, p); }
 
-  TorqueOutput evaluate(const ContactKinematics& k, const NormalOutput& fn, State&) const {
+  TorqueOutput evaluate(const ContactKinematics& k, const NormalOutput& fn, State& s) const {
     // M = μ'_r |F_n^el|, the same on both particles
     const double M = p.mu_r_len * std::abs(fn.f_elastic);
     TorqueOutput out;
-    // q_i = −μ'_r |F_n^el| ω̂_i
+    // q_i = −μ'_r |F_n^el| ω̂_i, q_j = −μ'_r |F_n^el| ω̂_j; a wall (R_j = ∞) takes none
     out.torque_i = -M * unit_or_zero(k.w_i);
-    out.power_dissipated = M * norm(k.w_i);
-    if (!std::isinf(k.R_j)) {
-      // q_j = −μ'_r |F_n^el| ω̂_j
-      out.torque_j = -M * unit_or_zero(k.w_j);
-      out.power_dissipated += M * norm(k.w_j);
-    }
+    out.torque_j = select(std::isinf(k.R_j), Vec3{}, -M * unit_or_zero(k.w_j));
+    // the work of the kicks (law.hpp): −½(q_prev + q)·ω on each particle
+    out.power_dissipated = sign_law_booked_power(s.q_i, out.torque_i, k.w_i) +
+                           sign_law_booked_power(s.q_j, out.torque_j, k.w_j);
     out.max_torque = M;
-    out.slipping = norm2(k.w_i) > 0.0;
+    out.slipping = dot(s.q_i, out.torque_i) > 0.0;
+    s = {out.torque_i, out.torque_j};
     return out;
   }
 };

@@ -6,11 +6,12 @@
 // F_n is the total normal force (elastic + damping), R the particle's own radius (not a lever
 // arm). Each particle is braked on its own spin: the law is not a pair law (q_j ≠ −q_i). A
 // wall (R_j = ∞, ω_j = 0) takes no torque.
-// Parameters: mu_r (−). State: none.
+// Parameters: mu_r (−). State: the previous torques, for the energy booking only (law.hpp).
 // Expected verdicts (laws.md §6): NOT objective — a pair in rigid rotation Ω is braked by
 // −μ_r R_i |F_n| Ω̂ on i and −μ_r R_j |F_n| Ω̂ on j; no static state (chatter), dynamics depend
 // on Δt and rate; rectangular loop.
-// Energy: all work is dissipated, power = μ_r |F_n| (R_i |ω_i| + R_j |ω_j|) ≥ 0.
+// Energy: all work is dissipated; booked as the work of the leapfrog kicks, −½(q_prev + q)·ω on
+// each particle (law.hpp): μ_r |F_n| (R_i |ω_i| + R_j |ω_j|) in steady rolling, zero over a chatter.
 #pragma once
 
 #include <cmath>
@@ -22,7 +23,7 @@ namespace rollbench {
 struct SpinTorqueTotalForce {
   static constexpr LawInfo info{
       "spin_torque_total_force", LawKind::rolling, "Model 1: constant torque against each particle's spin, total force",
-      "seed 000 eq. (1); laws.md §4 M1", "q_i = −μ_r R_i |F_n| ω̂_i, q_j = −μ_r R_j |F_n| ω̂_j (wall: q_j = 0)", "none",
+      "seed 000 eq. (1); laws.md §4 M1", "q_i = −μ_r R_i |F_n| ω̂_i, q_j = −μ_r R_j |F_n| ω̂_j (wall: q_j = 0)", "q_i, q_j of the previous step (N·m, booking only)",
       "not objective (brakes rigid rotation); no static state (chatter); rate and Δt dependent; rectangle loop"};
   struct Params {
     double mu_r = 0.1;  // rolling friction coefficient, −
@@ -30,26 +31,32 @@ struct SpinTorqueTotalForce {
       return std::array{nonneg("mu_r", &Params::mu_r, "-", "rolling friction coefficient (lever arm R_i)")};
     }
   };
-  struct State {};
+  // each particle's torque of the previous step, for the energy booking only (law.hpp): never
+  // changes the torque
+  struct State {
+    Vec3 q_i, q_j;  // N·m
+  };
+  static constexpr bool state_books_only = true;
+  // i ↔ j: the particles' torques change places
+  static State swapped(const State& s) { return {s.q_j, s.q_i}; }
   Params p;
   SpinTorqueTotalForce() = default;
   explicit SpinTorqueTotalForce(const Params& params) : p(params) { validate_params(info.name, p); }
 
-  TorqueOutput evaluate(const ContactKinematics& k, const NormalOutput& fn, State&) const {
+  TorqueOutput evaluate(const ContactKinematics& k, const NormalOutput& fn, State& s) const {
     const double F = std::abs(fn.f);
     TorqueOutput out;
     // q_i = −μ_r R_i |F_n| ω̂_i
     const double M_i = p.mu_r * k.R_i * F;
     out.torque_i = -M_i * unit_or_zero(k.w_i);
-    out.power_dissipated = M_i * norm(k.w_i);
     // q_j = −μ_r R_j |F_n| ω̂_j; a wall (R_j = ∞) takes none
-    if (!std::isinf(k.R_j)) {
-      const double M_j = p.mu_r * k.R_j * F;
-      out.torque_j = -M_j * unit_or_zero(k.w_j);
-      out.power_dissipated += M_j * norm(k.w_j);
-    }
+    out.torque_j = select(std::isinf(k.R_j), Vec3{}, -(p.mu_r * k.R_j * F) * unit_or_zero(k.w_j));
+    // the work of the kicks (law.hpp): −½(q_prev + q)·ω on each particle
+    out.power_dissipated = sign_law_booked_power(s.q_i, out.torque_i, k.w_i) +
+                           sign_law_booked_power(s.q_j, out.torque_j, k.w_j);
     out.max_torque = M_i;
-    out.slipping = norm2(k.w_i) > 0.0;
+    out.slipping = dot(s.q_i, out.torque_i) > 0.0;
+    s = {out.torque_i, out.torque_j};
     return out;
   }
 };
