@@ -124,7 +124,7 @@ json to_json(const CurveRow& r) {
               {"pressure", r.pressure}, {"shear_stress", r.shear_stress}, {"shear_stress_gx", r.shear_stress_gx},
               {"normal_stress_g", r.normal_stress_g}, {"normal_stress_target", r.normal_stress_target},
               {"inertial_number", r.inertial_number},
-              {"ledger_residual", r.ledger_residual}};
+              {"remap_work", r.remap_work}, {"ledger_residual", r.ledger_residual}};
 }
 
 json to_json(const Timing& t) {

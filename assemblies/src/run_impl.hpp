@@ -80,12 +80,12 @@ void write_checkpoint(const Engine<DIM, Model>& e, const RunState& rs, const std
   {
     std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
     if (!o) throw std::runtime_error("cannot write checkpoint '" + tmp + "'");
-    o.write("RBCKPT03", 8);
+    o.write("RBCKPT04", 8);
     put_str(o, key);
     put(o, e.step_count); put(o, e.time); put(o, e.strain); put(o, e.lees_offset); put(o, e.shear_rate);
     put(o, e.wall_vx); put(o, e.wall_vg_top); put(o, e.lo); put(o, e.L);
     put(o, e.strain_since_build); put(o, e.stretch_since_build); put(o, e.rebuilds); put(o, e.r_cut);
-    put(o, e.diss_total); put(o, e.ext_work); put(o, e.contact_steps); put(o, e.pair_steps); put(o, e.last);
+    put(o, e.diss_total); put(o, e.ext_work); put(o, e.remap_work); put(o, e.contact_steps); put(o, e.pair_steps); put(o, e.last);
     put_vec(o, e.x); put_vec(o, e.v); put_vec(o, e.w); put_vec(o, e.f); put_vec(o, e.t);
     put_vec(o, e.R); put_vec(o, e.m); put_vec(o, e.inv_m); put_vec(o, e.I); put_vec(o, e.inv_I); put_vec(o, e.rho);
     put_vec(o, e.id); put_vec(o, e.x0);
@@ -107,16 +107,16 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
   char magic[8];
   in.read(magic, 8);
   if (!in || std::string(magic, 6) != "RBCKPT") throw InputError("'" + path + "' is not a rollbench checkpoint");
-  if (std::string(magic, 8) != "RBCKPT03")
+  if (std::string(magic, 8) != "RBCKPT04")
     throw InputError("checkpoint '" + path + "' has format " + std::string(magic + 6, 2) +
-                     "; this rollbench reads format 03 only: delete the file to run the case from its start");
+                     "; this rollbench reads format 04 only: delete the file to run the case from its start");
   const std::string k = get_str(in);
   if (k != key)
     throw InputError("checkpoint '" + path + "' belongs to another case (" + k + "), not to this one (" + key + ")");
   get(in, e.step_count); get(in, e.time); get(in, e.strain); get(in, e.lees_offset); get(in, e.shear_rate);
   get(in, e.wall_vx); get(in, e.wall_vg_top); get(in, e.lo); get(in, e.L);
   get(in, e.strain_since_build); get(in, e.stretch_since_build); get(in, e.rebuilds); get(in, e.r_cut);
-  get(in, e.diss_total); get(in, e.ext_work); get(in, e.contact_steps); get(in, e.pair_steps); get(in, e.last);
+  get(in, e.diss_total); get(in, e.ext_work); get(in, e.remap_work); get(in, e.contact_steps); get(in, e.pair_steps); get(in, e.last);
   get_vec(in, e.x); get_vec(in, e.v); get_vec(in, e.w); get_vec(in, e.f); get_vec(in, e.t);
   get_vec(in, e.R); get_vec(in, e.m); get_vec(in, e.inv_m); get_vec(in, e.I); get_vec(in, e.inv_I); get_vec(in, e.rho);
   get_vec(in, e.id); get_vec(in, e.x0);
@@ -208,6 +208,7 @@ CurveRow make_row(const Engine<DIM, Model>& e, const RunState& rs, double d_mean
   r.dissipated_rolling = e.diss_total[2];
   r.dissipated_twisting = e.diss_total[3];
   r.external_work = e.ext_work;
+  r.remap_work = e.remap_work;
   const double E = ke_t + ke_r + r.stored_normal + r.stored_tangential + r.stored_rolling + r.stored_twisting;
   const double D = r.dissipated_normal + r.dissipated_tangential + r.dissipated_rolling + r.dissipated_twisting;
   const double scale = std::max({std::abs(rs.E0), std::abs(E), D, std::abs(r.external_work), 1e-300});
@@ -278,6 +279,7 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
     // 0.19 of the ledger scale at row 0 before this reset.)
     for (double& d : e.diss_total) d = 0.0;
     e.ext_work = 0.0;
+    e.remap_work = 0.0;
     rs.V0 = e.volume();
     double ke_t, ke_r;
     e.kinetic(ke_t, ke_r);
@@ -326,7 +328,7 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
         double sig[9];
         stress_tensor(e, sig);
         const double rate = servo.rate_pi(sig[G], servo_every * dt);
-        e.stretch_axis(G, std::exp(rate * servo_every * dt), e.last.stress[G]);
+        e.stretch_axis(G, std::exp(rate * servo_every * dt), e.last.stress[G], e.last.stress_normal[G], e.last.remap_stiffness[G]);
       } else {
         const double A = DIM == 3 ? e.L[0] * e.L[1] : e.L[0];
         e.wall_vg_top = e.L[G] * servo.rate_pi(comp(Vec3{e.last.wall_force[1][0], e.last.wall_force[1][1], e.last.wall_force[1][2]}, G) / A,

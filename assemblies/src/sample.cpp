@@ -277,7 +277,7 @@ void write_curve_csv(const std::vector<CurveRow>& rows, const std::string& path)
        "sigma_xx_Pa,sigma_yy_Pa,sigma_zz_Pa,sigma_xy_Pa,sigma_xz_Pa,sigma_yz_Pa,"
        "kinetic_translational_J,kinetic_rotational_J,stored_normal_J,stored_tangential_J,stored_rolling_J,"
        "stored_twisting_J,dissipated_normal_J,dissipated_tangential_J,dissipated_rolling_J,dissipated_twisting_J,"
-       "external_work_J,ledger_residual\n";
+       "external_work_J,remap_work_J,ledger_residual\n";
   for (const auto& r : rows) {
     o << r.step << "," << r.time << "," << r.strain << "," << r.stress_ratio << "," << r.volumetric_strain << ","
       << r.volume_fraction << "," << r.coordination << "," << r.sliding_fraction << "," << r.rolling_mobilised_fraction
@@ -287,7 +287,7 @@ void write_curve_csv(const std::vector<CurveRow>& rows, const std::string& path)
     o << "," << r.kinetic_translational << "," << r.kinetic_rotational << "," << r.stored_normal << ","
       << r.stored_tangential << "," << r.stored_rolling << "," << r.stored_twisting << "," << r.dissipated_normal << ","
       << r.dissipated_tangential << "," << r.dissipated_rolling << "," << r.dissipated_twisting << ","
-      << r.external_work << "," << r.ledger_residual << "\n";
+      << r.external_work << "," << r.remap_work << "," << r.ledger_residual << "\n";
   }
   atomic_write(path, o.str());
 }

@@ -388,6 +388,43 @@ TEST(AssembliesServo, HoldsNormalStressOfDenseDilatingSample) {
   EXPECT_GT(std::max(bp.steady_dev / 0.02, bp.peak_dev / 0.05), 1.0) << "the proportional servo should have lagged";
 }
 
+// The servo's affine remaps change every overlap but no tangential history: the boundary work
+// of the normal forces reaches the normal springs, that of the tangential forces reaches no
+// spring (engine.hpp stretch_axis). Booked apart (remap_work), the ledger of a servo-controlled
+// dense sample closes within the default tolerance at the rates where the earlier booking (all
+// of σ_gg dV as external work) left it open on every case; the remap work is the larger defect
+// (measured 0.010 of the ledger's scale against a residual of 0.0015 left). At the fastest quick rate (I =
+// 0.01) the residual is printed: the rate the servo must follow there makes the remap steps
+// larger (first order in the step's strain, measured 0.02–0.05 in the quick sweep).
+TEST(AssembliesLedger, ServoRemapWorkOfTheTangentialForcesIsBookedApart) {
+  for (const double I : {5e-4, 1e-2}) {
+    auto c = test_case(Boundary::lees_edwards, "luding_spring");
+    c.inertial_number = I;
+    c.strain_end = 0.1;
+    c.output_interval = 0.002;
+    const CaseResult r = run_case(sample_2d(), c);
+    ASSERT_EQ(r.status, CaseStatus::ok) << r.message;
+    double scale = 1e-300;
+    const auto& r0 = r.rows.front();
+    const double E0 = r0.kinetic_translational + r0.kinetic_rotational + r0.stored_normal + r0.stored_tangential +
+                      r0.stored_rolling + r0.stored_twisting;
+    for (const auto& row : r.rows) {
+      const double E = row.kinetic_translational + row.kinetic_rotational + row.stored_normal + row.stored_tangential +
+                       row.stored_rolling + row.stored_twisting;
+      const double D = row.dissipated_normal + row.dissipated_tangential + row.dissipated_rolling + row.dissipated_twisting;
+      scale = std::max({scale, std::abs(E0), std::abs(E), D, std::abs(row.external_work)});
+    }
+    const double remap = r.rows.back().remap_work;
+    std::printf("[ledger servo] I = %.0e: max residual %.4f, remap work of the tangential forces %.4f of the scale\n", I,
+                r.max_ledger_residual, remap / scale);
+    if (I < 1e-3) {
+      EXPECT_LE(r.max_ledger_residual, 1e-2);
+      // the term booked apart is the dominant defect the earlier booking had: > 3× what is left
+      EXPECT_GT(std::abs(remap) / scale, 3 * r.max_ledger_residual) << "the remap work must matter for this test to mean anything";
+    }
+  }
+}
+
 // Net torques on the particles (M1) make the Love–Weber stress asymmetric: the shear stress the
 // boundary works against is σ_xg, and W_ext = ∫ γ̇ V (−σ_xg) dt must hold for it, not for σ_gx.
 TEST(AssembliesStress, AsymmetricStressOfModel1AndTheComponentTheBoundaryWorksAgainst) {

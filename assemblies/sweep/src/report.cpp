@@ -82,6 +82,7 @@ SweepAnalysis analyse_sweep(const Preset& p, const fs::path& dir) {
       d.wall_seconds = j.at("wall_seconds").get<double>();
       d.steps = j.at("steps").get<long long>();
       d.n_particles = j.at("n_particles").get<int>();
+      if (j.contains("fast_path")) d.fast_path = j.at("fast_path").get<bool>() ? 1 : 0;
       d.curve = curve_rows(read_csv(case_dir(dir, c) / "curve.csv"));
     }
     a.cases.push_back(std::move(d));
@@ -179,8 +180,8 @@ void write_sweep_tables(const SweepAnalysis& a, const fs::path& dir) {
   {
     CsvTable t;
     t.columns = {"model", "label", "state", "psd", "packing", "inertial_number_nominal", "dt_fraction", "status",
-                 "n_particles", "steps", "wall_s", "us_per_step", "ns_per_particle_step", "inertial_number_measured",
-                 "servo_mean", "servo_steady_dev", "servo_peak_dev", "servo_ok", "message"};
+                 "n_particles", "steps", "wall_s", "us_per_step", "ns_per_particle_step", "fast_path",
+                 "inertial_number_measured", "servo_mean", "servo_steady_dev", "servo_peak_dev", "servo_ok", "message"};
     for (std::size_t i = 0; i < a.cases.size(); ++i) {
       const auto& c = a.cases[i];
       const auto& s = a.steady[i];
@@ -190,7 +191,8 @@ void write_sweep_tables(const SweepAnalysis& a, const fs::path& dir) {
       t.add({c.spec.model, seed_label(c.spec.model), c.spec.state, c.spec.psd, std::to_string(c.spec.packing),
              num(c.spec.inertial_number), num(c.spec.dt_fraction > 0 ? c.spec.dt_fraction : a.plan.dt_fraction), c.status,
              std::to_string(c.n_particles), std::to_string(c.steps), num(c.wall_seconds), num(s.us_per_step),
-             num(s.ns_per_particle_step), s.usable ? num(s.inertial_number_measured) : "nan",
+             num(s.ns_per_particle_step), c.fast_path < 0 ? "n/a" : std::to_string(c.fast_path),
+             s.usable ? num(s.inertial_number_measured) : "nan",
              s.usable ? num(s.servo_mean) : "nan", s.usable ? num(s.servo_steady_dev) : "nan",
              s.usable ? num(s.servo_peak_dev) : "nan", s.usable ? (s.servo_ok ? "1" : "0") : "n/a", msg});
     }
@@ -268,7 +270,7 @@ void write_sweep_tables(const SweepAnalysis& a, const fs::path& dir) {
         {"solid_fraction", "-", "solid area fraction"},
         {"coordination", "-", "Z = 2 contacts / particles"},
         {"sliding_fraction", "-", "fraction of contacts at the Coulomb limit"},
-        {"rolling_mobilised_fraction", "-", "fraction of contacts at the rolling-resistance limit"},
+        {"rolling_mobilised_fraction", "-", "fraction of contacts at the rolling-resistance limit (a sign law: torque kept its direction since the last step)"},
         {"spin_over_vorticity", "-", "mean particle spin / (gammadot/2) about the vorticity axis"},
         {"pressure_pa", "N/m (2D)", "mean normal stress tr(sigma)/2"},
         {"kinetic_energy_j", "J", "translational + rotational kinetic energy"},
@@ -288,6 +290,8 @@ void write_sweep_tables(const SweepAnalysis& a, const fs::path& dir) {
         {"rate_dependent", "-", "yes if index > |inertial_expected| + 2 noise_floor"},
         {"us_per_step", "us", "wall time per time step of one case (one thread)"},
         {"ns_per_particle_step", "ns", "wall time per particle and time step"},
+        {"ns_ratio_to_M5", "-", "a model's mean ns_per_particle_step over its cases / luding_spring's over the same cases"},
+        {"fast_path", "-", "the solver's vectorised contact loop ran the case (1/0; per model: yes, no, mixed; n/a: not recorded)"},
         {"wall_s", "s", "wall time of the case"}};
     for (const auto& r : d) t.add(r);
     write_file_atomic(dir / "units.csv", t.to_string());
@@ -340,13 +344,22 @@ std::vector<ModelRow> comparison_table(const SweepAnalysis& a, const std::vector
       row.steady_volumetric_strain = row.max_dilatancy_rate = kNaN;
     }
     double us = 0, ns = 0;
-    int n = 0;
-    for (const auto& s : a.steady)
-      if (s.spec.model == m && s.us_per_step > 0 && s.status != "missing") us += s.us_per_step, ns += s.ns_per_particle_step, ++n;
+    int n = 0, n_fast = 0, n_stated = 0;
+    for (std::size_t i = 0; i < a.steady.size(); ++i) {
+      const auto& s = a.steady[i];
+      if (s.spec.model != m || s.status == "missing") continue;
+      if (s.us_per_step > 0) us += s.us_per_step, ns += s.ns_per_particle_step, ++n;
+      if (a.cases[i].fast_path >= 0) ++n_stated, n_fast += a.cases[i].fast_path;
+    }
     row.us_per_step = n ? us / n : kNaN;
     row.ns_per_particle_step = n ? ns / n : kNaN;
+    row.fast_path = n_stated == 0 ? "n/a" : (n_fast == n_stated ? "yes" : (n_fast == 0 ? "no" : "mixed"));
     out.push_back(row);
   }
+  // cost relative to M5 over the same cases: each model runs the same plan, so the means compare
+  const auto m5 = std::find_if(out.begin(), out.end(), [](const ModelRow& r) { return r.model == "luding_spring"; });
+  for (auto& r : out)
+    r.ns_ratio_to_m5 = m5 != out.end() && m5->ns_per_particle_step > 0 ? r.ns_per_particle_step / m5->ns_per_particle_step : kNaN;
   return out;
 }
 
@@ -356,13 +369,13 @@ CsvTable comparison_csv(const std::vector<ModelRow>& rows) {
                "inertial_expected_narrow", "inertial_expected_wide", "noise_floor_narrow", "noise_floor_wide",
                "rate_dependent_narrow", "rate_dependent_wide", "peak_stress_ratio", "steady_stress_ratio",
                "steady_stress_ratio_err", "steady_volumetric_strain", "max_dilatancy_rate", "us_per_step",
-               "ns_per_particle_step"};
+               "ns_per_particle_step", "ns_ratio_to_M5", "fast_path"};
   for (const auto& r : rows)
     t.add({r.model, r.label, r.objectivity, r.hysteresis, num(r.rate_dependence_narrow), num(r.rate_dependence_wide),
            num(r.inertial_expected_narrow), num(r.inertial_expected_wide), num(r.noise_narrow), num(r.noise_wide),
            r.rate_dependent_narrow, r.rate_dependent_wide, num(r.peak_stress_ratio), num(r.steady_stress_ratio),
            num(r.steady_stress_ratio_err), num(r.steady_volumetric_strain), num(r.max_dilatancy_rate), num(r.us_per_step),
-           num(r.ns_per_particle_step)});
+           num(r.ns_per_particle_step), num(r.ns_ratio_to_m5), r.fast_path});
   return t;
 }
 
@@ -532,15 +545,16 @@ std::vector<ModelRow> write_report(const SweepAnalysis& a, const ReportInputs& i
     << "] (" << p.n_blocks << " blocks, ± standard error). R: rate-dependence index between I = " << sci(p.inertial_numbers.front())
     << " and " << sci(p.inertial_numbers.back()) << " (mean over the initial states), with in brackets the part expected from "
     << "inertia alone, " << InertialRheology::citation << ". Cost: wall time per time step of one case on one core.\n\n";
-  r << "| model | objectivity | hysteresis | R narrow (inertia) | R wide (inertia) | rate dependent narrow / wide | peak tau/P | steady tau/P | steady eps_v | max d eps_v/d gamma | us/step | ns/particle-step |\n";
-  r << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  r << "| model | objectivity | hysteresis | R narrow (inertia) | R wide (inertia) | rate dependent narrow / wide | peak tau/P | steady tau/P | steady eps_v | max d eps_v/d gamma | us/step | ns/particle-step (÷ M5) | fast path |\n";
+  r << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& m : rows)
     r << "| " << (m.label.empty() ? "" : m.label + " ") << "`" << m.model << "` | " << m.objectivity << " | " << m.hysteresis
       << " | " << fixed(m.rate_dependence_narrow) << " (" << fixed(m.inertial_expected_narrow) << ") | "
       << fixed(m.rate_dependence_wide) << " (" << fixed(m.inertial_expected_wide) << ") | " << m.rate_dependent_narrow
       << " / " << m.rate_dependent_wide << " | " << fixed(m.peak_stress_ratio) << " | " << fixed(m.steady_stress_ratio)
       << " ± " << fixed(m.steady_stress_ratio_err) << " | " << fixed(m.steady_volumetric_strain, 4) << " | "
-      << fixed(m.max_dilatancy_rate) << " | " << fixed(m.us_per_step, 1) << " | " << fixed(m.ns_per_particle_step, 0) << " |\n";
+      << fixed(m.max_dilatancy_rate) << " | " << fixed(m.us_per_step, 1) << " | " << fixed(m.ns_per_particle_step, 0) << " (" << fixed(m.ns_ratio_to_m5)
+      << ") | " << m.fast_path << " |\n";
   r << "\n\"Rate dependent\": R exceeds the inertial part plus twice the noise floor (the R two curves would show from "
        "their own fluctuations; rate_dependence.csv) in every initial state (\"mixed\": in some).\n\n";
   {

@@ -328,6 +328,7 @@ SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& back
     j["n_particles"] = out.n_particles;
     j["steps"] = out.steps;
     j["wall_seconds"] = out.wall_seconds;
+    if (out.fast_path >= 0) j["fast_path"] = out.fast_path == 1;
     j["dt_s"] = out.dt;
     j["shear_rate_per_s"] = out.shear_rate;
     j["solid_fraction_initial"] = out.solid_fraction_initial;

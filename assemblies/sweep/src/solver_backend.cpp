@@ -134,6 +134,7 @@ class SolverBackend final : public CaseBackend {
       out.message = "energy ledger open: max residual " + num(res.max_ledger_residual);
     out.steps = res.timing.steps;
     out.wall_seconds = res.timing.wall_seconds;
+    out.fast_path = res.fast_path ? 1 : 0;
     out.dt = res.dt;
     out.shear_rate = res.shear_rate;
     return out;

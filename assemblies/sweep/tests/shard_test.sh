@@ -7,7 +7,7 @@
 # comparison.csv, seed_000_test.csv and plots/*.gp (and *.png when gnuplot is there).
 # Excluded, because they are the measured wall-clock time of a run (machine and load, not plan,
 # case and sample): result.json's `wall_seconds`; cases.csv's wall_s, us_per_step and
-# ns_per_particle_step and comparison.csv's us_per_step and ns_per_particle_step, computed from
+# ns_per_particle_step and comparison.csv's us_per_step, ns_per_particle_step and ns_ratio_to_M5, computed from
 # it; report.md, which prints those costs and the sweep's wall time in its text.
 # Also: bad --shard values are refused naming the option, the value and what is allowed;
 # --resume works within a shard folder and refuses another selection; an incomplete merge fails
@@ -107,7 +107,7 @@ done
 for t in seed_000_test.csv steady_state.csv rate_dependence.csv curves.csv units.csv; do
   same "report_full/$t" "report_merged/$t"
 done
-same_without_columns report_full/comparison.csv report_merged/comparison.csv "us_per_step ns_per_particle_step"
+same_without_columns report_full/comparison.csv report_merged/comparison.csv "us_per_step ns_per_particle_step ns_ratio_to_M5"
 same_without_columns report_full/cases.csv report_merged/cases.csv "wall_s us_per_step ns_per_particle_step"
 for g in report_full/plots/*.gp report_full/plots/*.png; do
   [[ -e $g ]] && same "$g" "report_merged/plots/${g##*/}"

@@ -40,6 +40,7 @@ struct CaseData {
   double wall_seconds = 0;
   long long steps = 0;
   int n_particles = 0;
+  int fast_path = -1;  // result.json's fast_path: 1, 0, or −1 when not stated (results of older binaries)
   std::vector<CurveRow> curve;
 };
 
@@ -99,6 +100,8 @@ struct ModelRow {
   double peak_stress_ratio = 0, steady_stress_ratio = 0, steady_stress_ratio_err = 0;  // headline case
   double steady_volumetric_strain = 0, max_dilatancy_rate = 0;
   double us_per_step = 0, ns_per_particle_step = 0;
+  double ns_ratio_to_m5 = 0;  // ns_per_particle_step ÷ luding_spring's (M5), the same cases of the same run
+  std::string fast_path;      // "yes" (every finished case on the fast path), "no", "mixed", "n/a" (not stated)
 };
 
 // Headline case of the peak/steady/dilatancy columns: first state (dense), first size

@@ -66,6 +66,7 @@ struct CaseOutcome {
   double dt = 0;              // s
   double shear_rate = 0;      // 1/s
   double solid_fraction_initial = 0;
+  int fast_path = -1;         // 1: the solver's vectorised fast path ran the case, 0: its generic path, −1: not stated
 };
 
 // A sweep's view of the solver. prepare_sample writes the packing for (state, psd) to `file`;
