@@ -46,12 +46,13 @@ void write_curve_bands(const SweepAnalysis& a, const fs::path& plots, const std:
   const int cols = std::min(nm, 4), rws = (nm + cols - 1) / cols;
   gp << "set terminal pngcairo size " << 360 * cols << "," << 300 * rws << "\n";
   gp << "set output 'tau_over_p_" << psd << ".png'\nset datafile separator ','\nset termoption noenhanced\n"
-     << "set xtics " << p.strain_max / 5 << "\n";
+     << "set xtics " << p.strain_max / 5 << "\nset xrange [0:" << p.strain_max << "]\n";
   gp << "set multiplot layout " << rws << "," << cols << " title 'tau/P vs shear strain, " << psd
      << " PSD: mean and +-1 sd over packings, one line per rate'\n";
   gp << "set xlabel 'gamma'\nset ylabel 'tau/P'\nset key bottom right font ',8'\n";
   for (const auto& m : p.models) {
     std::string plot;
+    bool any_data = false;  // a panel without finished cases is left empty (gnuplot cannot autoscale it)
     for (std::size_t ri = 0; ri < p.inertial_numbers.size(); ++ri) {
       std::vector<std::vector<double>> per_bin(nb);
       for (std::size_t i = 0; i < a.cases.size(); ++i) {
@@ -70,6 +71,7 @@ void write_curve_bands(const SweepAnalysis& a, const fs::path& plots, const std:
       d << "gamma,mean,sd,n\n";
       for (int k = 0; k < nb; ++k) {
         if (per_bin[k].empty()) continue;
+        any_data = true;
         const Replicates rep = replicates(per_bin[k]);
         d << num((k + 0.5) * p.strain_max / nb) << "," << num(rep.mean) << "," << num(rep.n() > 1 ? rep.sd : 0.0) << ","
           << rep.n() << "\n";
@@ -79,7 +81,10 @@ void write_curve_bands(const SweepAnalysis& a, const fs::path& plots, const std:
       plot += std::string(plot.empty() ? "" : ", ") + "'" + file + "' every ::1 u 1:($2-$3):($2+$3) w filledcurves fs transparent solid 0.25 lc " +
               lc + " notitle, '" + file + "' every ::1 u 1:2 w l lw 2 lc " + lc + " title 'I = " + g3(p.inertial_numbers[ri]) + "'";
     }
-    gp << "set title '" << name_of(m) << "' font ',9'\nplot " << plot << "\n";
+    if (any_data)
+      gp << "set title '" << name_of(m) << "' font ',9'\nplot " << plot << "\n";
+    else
+      gp << "set multiplot next  # " << name_of(m) << ": no finished cases\n";
   }
   gp << "unset multiplot\n";
   write_file_atomic(plots / ("tau_over_p_" + psd + ".gp"), gp.str());
@@ -99,7 +104,7 @@ void write_did_plot(const std::vector<DidRow>& rows, const fs::path& plots, cons
   std::ostringstream gp;
   gp << "set terminal pngcairo size 1000,420\nset output 'did_vs_" << ref << ".png'\nset datafile separator ','\n"
      << "set termoption noenhanced\n"
-     << "set title 'DiD of tau/P (fastest - slowest rate, minus " << ref << "'\"'\"'s), +-2 SE over packings'\n"
+     << "set title 'DiD of tau/P: (fastest - slowest rate) minus that of " << ref << ", +-2 SE over packings'\n"
      << "set ylabel 'DiD tau/P'\nset xtics rotate by -45 font ',8'\nset grid ytics\n"
      << "set arrow from graph 0, first " << kEquivalenceMargin << " to graph 1, first " << kEquivalenceMargin << " nohead dt 2\n"
      << "set arrow from graph 0, first " << -kEquivalenceMargin << " to graph 1, first " << -kEquivalenceMargin << " nohead dt 2\n"
