@@ -30,7 +30,14 @@
 // stick/slip or push/release decision and select (vec3.hpp `select`), instead of branching; and
 // an aggregate returned by a function is held in a non-const local — GCC 12 does not scalarise a
 // const aggregate initialised through a call's return slot ("store to a read-only decl"), which
-// leaves the whole contact in memory and the loop scalar.
+// leaves the whole contact in memory and the loop scalar. A law reads and writes its State only
+// as members of the State& it is handed (`const Vec3 q = s.q;` ... `s = {...}`), never through a
+// reference to a member passed on to a helper (`helper(s.q)` with `const Vec3&`): once the solver
+// inlines the contact, a member reached through such a reference becomes an access at "state
+// pointer + offset" that GCC cannot relate to the other laws' accesses of the same chunk slot
+// (`b.h[c].s.tangential.xi`), and the contact loop is not vectorised ("compilation time
+// alias"); a small helper that needs the state takes the whole State& (see
+// constant_torque_against_rolling).
 #pragma once
 
 #include <cmath>
@@ -106,8 +113,11 @@ inline double sign_law_booked_power(const Vec3& q_prev, const Vec3& q, const Vec
 // A torque of constant magnitude M against the relative rolling spin: q_i = −M ω̂_rel,t,
 // q_j = −q_i (Model 3 and Ai et al. model A differ only in M); `q_prev` is q_i of the previous
 // step (the booking above; its power on the pair is q_i·(ω_i − ω_j)). At zero spin the torque is
-// zero (no static state).
-inline TorqueOutput constant_torque_against_rolling(double M, const ContactKinematics& k, Vec3& q_prev) {
+// zero (no static state). Takes the law's whole State (member `q_prev`), not a reference to
+// q_prev: see "Written for vectorising compilers" at the top.
+template <class State>
+TorqueOutput constant_torque_against_rolling(double M, const ContactKinematics& k, State& s) {
+  const Vec3 q_prev = s.q_prev;
   TorqueOutput out;
   // q_i = −M ω̂_rel,t
   out.torque_i = -M * unit_or_zero(k.w_rel_t);
@@ -115,7 +125,7 @@ inline TorqueOutput constant_torque_against_rolling(double M, const ContactKinem
   out.power_dissipated = sign_law_booked_power(q_prev, out.torque_i, k.w_rel);
   out.max_torque = M;
   out.slipping = dot(q_prev, out.torque_i) > 0.0;
-  q_prev = out.torque_i;
+  s.q_prev = out.torque_i;
   return out;
 }
 

@@ -46,7 +46,7 @@ struct ConstantDirectionalTorque {
   TorqueOutput evaluate(const ContactKinematics& k, const NormalOutput& fn, State& s) const {
     const double M = p.mu_r * k.R_star * std::abs(fn.f);
     // q_i = −μ_r R* |F_n| ω̂_rel,t
-    return constant_torque_against_rolling(M, k, s.q_prev);
+    return constant_torque_against_rolling(M, k, s);
   }
 };
 

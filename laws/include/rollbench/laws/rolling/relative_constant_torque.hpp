@@ -47,7 +47,7 @@ struct RelativeConstantTorque {
     const double F = std::abs(p.use_elastic_force != 0.0 ? fn.f_elastic : fn.f);
     const double M = p.mu_r_len * F;
     // q_i = −μ'_r |F_n| ω̂_rel,t
-    return constant_torque_against_rolling(M, k, s.q_prev);
+    return constant_torque_against_rolling(M, k, s);
   }
 };
 

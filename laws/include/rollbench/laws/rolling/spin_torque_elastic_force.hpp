@@ -51,10 +51,11 @@ struct SpinTorqueElasticForce {
     out.torque_i = -M * unit_or_zero(k.w_i);
     out.torque_j = select(std::isinf(k.R_j), Vec3{}, -M * unit_or_zero(k.w_j));
     // the work of the kicks (law.hpp): −½(q_prev + q)·ω on each particle
-    out.power_dissipated = sign_law_booked_power(s.q_i, out.torque_i, k.w_i) +
-                           sign_law_booked_power(s.q_j, out.torque_j, k.w_j);
+    const Vec3 q_i_prev = s.q_i, q_j_prev = s.q_j;  // copies, not references into s: law.hpp
+    out.power_dissipated = sign_law_booked_power(q_i_prev, out.torque_i, k.w_i) +
+                           sign_law_booked_power(q_j_prev, out.torque_j, k.w_j);
     out.max_torque = M;
-    out.slipping = dot(s.q_i, out.torque_i) > 0.0;
+    out.slipping = dot(q_i_prev, out.torque_i) > 0.0;
     s = {out.torque_i, out.torque_j};
     return out;
   }
