@@ -176,7 +176,15 @@ std::vector<DidRow> decide(const SweepAnalysis& a) {
       }
     }
   }
-  // mechanisms (need the verdicts of the elastic-force variants)
+  // mechanisms (need the verdicts of the elastic-force variants). "law" is a conclusion by
+  // elimination: it needs the evidence that would have named another mechanism — the Δt probes
+  // of the plan for this model, and its elastic-force variant's verdict where the plan has one;
+  // while they are not finished the mechanism is "undetermined".
+  auto probed = [&](const std::string& m) {
+    for (const auto& pr : p.dt_probes)
+      if (std::find(pr.models.begin(), pr.models.end(), m) != pr.models.end()) return true;
+    return false;
+  };
   for (auto& r : rows) {
     r.mechanism = "-";
     if (r.verdict != "rate_dependent") continue;
@@ -184,14 +192,16 @@ std::vector<DidRow> decide(const SweepAnalysis& a) {
       r.mechanism = "dt_regularisation";
       continue;
     }
+    bool evidence_missing = probed(r.model) && (r.dt_effect.n() == 0 || r.chatter_effect.n() == 0);
     const ModelEntry e = parse_model(r.model);
     if (!e.elastic_force) {
       for (const auto& v : rows)
-        if (v.model == r.model + "+elastic_force" && v.psd == r.psd && v.reference == r.reference &&
-            v.verdict == "rate_independent")
-          r.mechanism = "dashpot_in_limit";
+        if (v.model == r.model + "+elastic_force" && v.psd == r.psd && v.reference == r.reference) {
+          if (v.verdict == "rate_independent") r.mechanism = "dashpot_in_limit";
+          if (v.did.n() == 0) evidence_missing = true;
+        }
     }
-    if (r.mechanism == "-") r.mechanism = "law";
+    if (r.mechanism == "-") r.mechanism = evidence_missing ? "undetermined" : "law";
   }
   return rows;
 }

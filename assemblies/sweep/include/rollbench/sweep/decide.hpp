@@ -58,7 +58,7 @@ struct DidRow {
   Replicates dt_effect;    // E_dt − E_dt,ref (sign laws with probes; n = 0 otherwise)
   Replicates chatter_effect;  // E_chat − E_chat,ref
   std::string verdict;     // rate_dependent | rate_independent | undecided
-  std::string mechanism;   // dt_regularisation | dashpot_in_limit | law | -
+  std::string mechanism;   // dt_regularisation | dashpot_in_limit | law | undetermined (the evidence is not finished) | -
   double power = 0;        // max(3 SE, kMinEffect): the smallest |DiD| the design calls rate dependent
 };
 
