@@ -849,9 +849,8 @@ class Engine {
   // −(sf − 1) Σ F_a d_a, but only its normal-force part, −(sf − 1) Σ (F·n) n_a d_a, reaches a
   // spring (the overlaps change; the tangential, rolling and twisting histories integrate
   // relative velocities and the remap has none): that part is booked as external work, the
-  // tangential forces' part, which no spring receives, as `remap_work` (J, reported apart; it
-  // is the remap's known inconsistency, not a loss of any law — LAMMPS's fix deform with remap x
-  // has the same one).
+  // tangential forces' part, which no spring receives, as `remap_work` (J, reported apart: an
+  // inconsistency of the affine remap itself, not a loss of any law).
   // The normal springs' share is booked to second order, + ½ (sf − 1)² Σ k_n d_a⁴/|d|² (the
   // trapezoid of their force over the jump), `remap_k_aa` being that sum (Accum::remap_stiffness).
   void stretch_axis(int a, double sf, double sigma_aa_V, double sigma_n_aa_V, double remap_k_aa) {
