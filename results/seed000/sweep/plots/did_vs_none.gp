@@ -2,7 +2,7 @@ set terminal pngcairo size 1000,420
 set output 'did_vs_none.png'
 set datafile separator ','
 set termoption noenhanced
-set title 'DiD of tau/P (fastest - slowest rate, minus none'"'"'s), +-2 SE over packings'
+set title 'DiD of tau/P: (fastest - slowest rate) minus that of none, +-2 SE over packings'
 set ylabel 'DiD tau/P'
 set xtics rotate by -45 font ',8'
 set grid ytics
