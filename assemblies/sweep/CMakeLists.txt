@@ -1,6 +1,7 @@
 # Shear-rate sweeps of the rolling models and the model-comparison report (built on the solver).
 add_library(rollbench_sweep STATIC
-  src/io.cpp src/analysis.cpp src/plan.cpp src/runner.cpp src/report.cpp src/decide.cpp src/decide_report.cpp
+  src/io.cpp src/analysis.cpp src/plan.cpp src/runner.cpp src/report_analysis.cpp src/report_tables.cpp
+  src/report_plots.cpp src/report.cpp src/decide.cpp src/decide_report.cpp
   src/solver_backend.cpp src/shard.cpp)
 target_include_directories(rollbench_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
