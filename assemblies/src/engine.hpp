@@ -48,11 +48,12 @@ struct Accum {
   // non-zero when the contact laws put a net torque on the particles (M1, M2; contact_point_spring
   // for unequal radii): then Σ F_x d_y = [3] + [6] and Σ F_y d_x = [3] − [6].
   double stress[9]{};
-  // the normal forces' part of the diagonal of Σ F ⊗ d: Σ (F·n) n_a d_a = Σ (F·d) d_a²/|d|², N·m
-  // (measure steps only). An affine stretch of axis a changes every overlap, so the normal
-  // springs take this part of the stretch's work; the tangential springs integrate relative
-  // velocities only and never see the remap, so the rest of (σ_aa V) does no work on them.
-  double stress_normal[3]{};
+  // the elastic normal forces' part of the diagonal of Σ F ⊗ d: Σ F_n^el n_a d_a =
+  // Σ F_n^el d_a²/|d|, N·m (measure steps only). An affine stretch of axis a changes every
+  // overlap at rest: the normal springs take this part of the stretch's work. The rest of
+  // (σ_aa V) does no work on anything the ledger holds: the normal dashpots and the tangential
+  // springs respond to relative velocities, and the remap moves positions without any.
+  double stress_elastic_normal[3]{};
   // Σ k_n d_a⁴/|d|², N·m² (measure steps only): a stretch by sf changes each overlap by
   // Δδ = −(sf − 1) d_a²/|d|, and a spring of tangent stiffness k_n takes ½ k_n Δδ² beyond F_n Δδ
   double remap_stiffness[3]{};
@@ -62,7 +63,7 @@ struct Accum {
     for (int c = 0; c < 4; ++c) { diss[c] += o.diss[c]; stored[c] += o.stored[c]; }
     ext_power += o.ext_power;
     for (int c = 0; c < 9; ++c) stress[c] += o.stress[c];
-    for (int c = 0; c < 3; ++c) stress_normal[c] += o.stress_normal[c], remap_stiffness[c] += o.remap_stiffness[c];
+    for (int c = 0; c < 3; ++c) stress_elastic_normal[c] += o.stress_elastic_normal[c], remap_stiffness[c] += o.remap_stiffness[c];
     for (int w = 0; w < 2; ++w)
       for (int c = 0; c < 3; ++c) wall_force[w][c] += o.wall_force[w][c];
     n_contacts += o.n_contacts; n_sliding += o.n_sliding; n_rolling += o.n_rolling;
@@ -130,7 +131,7 @@ class Engine {
   // --- ledger (cumulative since the run's start), J
   double diss_total[4]{};
   double ext_work = 0;
-  double remap_work = 0;  // the tangential forces' share of the affine remaps' work (stretch_axis), J
+  double remap_work = 0;  // the affine remaps' work that reaches no spring (stretch_axis), J
   Accum last;  // the last step's sums (stress/stored filled on measure steps)
 
   // running cost counters
@@ -457,7 +458,8 @@ class Engine {
     double F[3][kChunk], Ti[3][kChunk], Tj[3][kChunk];
     double diss[4][kChunk], stored[4][kChunk];
     double slip_t[kChunk], slip_r[kChunk];
-    double k_n[kChunk];  // normal tangent stiffness (measure steps: the remap's second-order term)
+    double k_n[kChunk];    // normal tangent stiffness (measure steps: the remap's second-order term)
+    double f_el[kChunk];   // elastic normal force F_n^el, N (measure steps: the remap's work)
   };
 
   // Pass 1. Member loads by index (an aggregate copy of a particle's Vec3 would not vectorise).
@@ -524,6 +526,7 @@ class Engine {
         b.slip_t[c] = out.tangential.slipping ? 1.0 : 0.0;
         b.slip_r[c] = out.rolling.slipping ? 1.0 : 0.0;
         b.k_n[c] = out.normal.k_n;
+        b.f_el[c] = out.normal.f_elastic;
       }
     }
   }
@@ -553,8 +556,10 @@ class Engine {
         a.stress[6] += 0.5 * (F.x * d.y - F.y * d.x);
         a.stress[7] += 0.5 * (F.x * d.z - F.z * d.x);
         a.stress[8] += 0.5 * (F.y * d.z - F.z * d.y);
-        const double inv_d2 = 1.0 / norm2(d), fd_d2 = dot(F, d) * inv_d2, kd2 = b.k_n[c] * inv_d2;
-        a.stress_normal[0] += fd_d2 * d.x * d.x; a.stress_normal[1] += fd_d2 * d.y * d.y; a.stress_normal[2] += fd_d2 * d.z * d.z;
+        // F_n^el n_a d_a = F_n^el d_a²/|d| (n = d/|d|)
+        const double inv_d2 = 1.0 / norm2(d), fel_d = b.f_el[c] * std::sqrt(inv_d2), kd2 = b.k_n[c] * inv_d2;
+        a.stress_elastic_normal[0] += fel_d * d.x * d.x; a.stress_elastic_normal[1] += fel_d * d.y * d.y;
+        a.stress_elastic_normal[2] += fel_d * d.z * d.z;
         a.remap_stiffness[0] += kd2 * d.x * d.x * d.x * d.x; a.remap_stiffness[1] += kd2 * d.y * d.y * d.y * d.y;
         a.remap_stiffness[2] += kd2 * d.z * d.z * d.z * d.z;
         a.n_contacts += 1;
@@ -679,9 +684,10 @@ class Engine {
         acc.stress[6] += 0.5 * (F.x * d.y - F.y * d.x);
         acc.stress[7] += 0.5 * (F.x * d.z - F.z * d.x);
         acc.stress[8] += 0.5 * (F.y * d.z - F.z * d.y);
-        const double inv_d2 = 1.0 / norm2(d), fd_d2 = dot(F, d) * inv_d2, kd2 = out.normal.k_n * inv_d2;
-        acc.stress_normal[0] += fd_d2 * d.x * d.x; acc.stress_normal[1] += fd_d2 * d.y * d.y;
-        acc.stress_normal[2] += fd_d2 * d.z * d.z;
+        // F_n^el n_a d_a = F_n^el d_a²/|d| (|d| = a_i)
+        const double inv_d2 = 1.0 / norm2(d), fel_d = out.normal.f_elastic / a, kd2 = out.normal.k_n * inv_d2;
+        acc.stress_elastic_normal[0] += fel_d * d.x * d.x; acc.stress_elastic_normal[1] += fel_d * d.y * d.y;
+        acc.stress_elastic_normal[2] += fel_d * d.z * d.z;
         acc.remap_stiffness[0] += kd2 * d.x * d.x * d.x * d.x; acc.remap_stiffness[1] += kd2 * d.y * d.y * d.y * d.y;
         acc.remap_stiffness[2] += kd2 * d.z * d.z * d.z * d.z;
         acc.n_wall_contacts += 1;
@@ -845,23 +851,25 @@ class Engine {
   }
 
   // Affine stretch of axis a by factor sf about lo[a] (servo, compression), with the virial of
-  // the last measure step (Accum::stress, stress_normal). The boundary's work on the contacts is
-  // −(sf − 1) Σ F_a d_a, but only its normal-force part, −(sf − 1) Σ (F·n) n_a d_a, reaches a
-  // spring (the overlaps change; the tangential, rolling and twisting histories integrate
-  // relative velocities and the remap has none): that part is booked as external work, the
-  // tangential forces' part, which no spring receives, as `remap_work` (J, reported apart: an
-  // inconsistency of the affine remap itself, not a loss of any law).
-  // The normal springs' share is booked to second order, + ½ (sf − 1)² Σ k_n d_a⁴/|d|² (the
-  // trapezoid of their force over the jump), `remap_k_aa` being that sum (Accum::remap_stiffness).
-  void stretch_axis(int a, double sf, double sigma_aa_V, double sigma_n_aa_V, double remap_k_aa) {
+  // the last measure step (Accum::stress, stress_elastic_normal). The boundary's work on the
+  // contacts is −(sf − 1) Σ F_a d_a, but the remap moves positions at zero relative velocity, so
+  // only the elastic normal forces' part, −(sf − 1) Σ F_n^el n_a d_a, reaches anything the ledger
+  // holds (the overlaps change, and with them the normal springs' energy or, on a plastic
+  // branch, the law's booked dissipation). The rest — the normal dashpots' part and the
+  // tangential forces' (their springs, and the rolling and twisting ones, integrate relative
+  // velocities) — is received by nothing: it is booked as `remap_work` (J, reported apart: an
+  // inconsistency of the affine remap itself, not a loss of any law). The springs' share is
+  // booked as external work to second order, + ½ (sf − 1)² Σ k_n d_a⁴/|d|² (the trapezoid of
+  // their force over the jump), `remap_k_aa` being that sum (Accum::remap_stiffness).
+  void stretch_axis(int a, double sf, double sigma_aa_V, double sigma_el_aa_V, double remap_k_aa) {
     const double l0 = lo[a];
     for (std::size_t p = 0; p < n(); ++p) {
       comp(x[p], a) = l0 + (comp(x[p], a) - l0) * sf;
       comp(x0[p], a) = l0 + (comp(x0[p], a) - l0) * sf;
     }
     L[a] *= sf;
-    ext_work += -(sf - 1.0) * sigma_n_aa_V + 0.5 * (sf - 1.0) * (sf - 1.0) * remap_k_aa;
-    remap_work += -(sf - 1.0) * (sigma_aa_V - sigma_n_aa_V);
+    ext_work += -(sf - 1.0) * sigma_el_aa_V + 0.5 * (sf - 1.0) * (sf - 1.0) * remap_k_aa;
+    remap_work += -(sf - 1.0) * (sigma_aa_V - sigma_el_aa_V);
     stretch_since_build += std::abs(sf - 1.0);
   }
 

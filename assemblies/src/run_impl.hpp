@@ -323,17 +323,10 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
       contact_sum_run += e.last.n_contacts + e.last.n_wall_contacts;
       ++contact_samples_run;
     }
-    if (servo_step) {
-      if (e.lees()) {
-        double sig[9];
-        stress_tensor(e, sig);
-        const double rate = servo.rate_pi(sig[G], servo_every * dt);
-        e.stretch_axis(G, std::exp(rate * servo_every * dt), e.last.stress[G], e.last.stress_normal[G], e.last.remap_stiffness[G]);
-      } else {
-        const double A = DIM == 3 ? e.L[0] * e.L[1] : e.L[0];
-        e.wall_vg_top = e.L[G] * servo.rate_pi(comp(Vec3{e.last.wall_force[1][0], e.last.wall_force[1][1], e.last.wall_force[1][2]}, G) / A,
-                                               servo_every * dt);
-      }
+    if (servo_step && !e.lees()) {
+      const double A = DIM == 3 ? e.L[0] * e.L[1] : e.L[0];
+      e.wall_vg_top = e.L[G] * servo.rate_pi(comp(Vec3{e.last.wall_force[1][0], e.last.wall_force[1][1], e.last.wall_force[1][2]}, G) / A,
+                                             servo_every * dt);
       rs.servo_integral = servo.integral;
     }
     if (!e.lees()) e.shear_rate = (e.wall_vx[1] - e.wall_vx[0]) / e.L[G];
@@ -350,6 +343,17 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
         pg.eta_seconds = done > 0 ? pg.wall_seconds * (1 - done) / done : 0.0;
         obs.progress(pg);
       }
+    }
+    // The LE servo's affine stretch comes after the row: a row describes the configuration its
+    // forces and energies were computed in. (Taken before the row, a stretch on an output step
+    // put the stretch's work into the row's W_ext but not its stored energy: a spike of 0.01 of
+    // the ledger scale every fifth row of the quick sweep's dense cases at I = 0.01.)
+    if (servo_step && e.lees()) {
+      double sig[9];
+      stress_tensor(e, sig);
+      const double rate = servo.rate_pi(sig[G], servo_every * dt);
+      e.stretch_axis(G, std::exp(rate * servo_every * dt), e.last.stress[G], e.last.stress_elastic_normal[G], e.last.remap_stiffness[G]);
+      rs.servo_integral = servo.integral;
     }
     if (next == shear_steps && hold_steps) stop_shear();  // after the last shear row
     if (snap_steps && next % snap_steps == 0) append_snapshot(e, cfg.snapshot_path);

@@ -388,15 +388,16 @@ TEST(AssembliesServo, HoldsNormalStressOfDenseDilatingSample) {
   EXPECT_GT(std::max(bp.steady_dev / 0.02, bp.peak_dev / 0.05), 1.0) << "the proportional servo should have lagged";
 }
 
-// The servo's affine remaps change every overlap but no tangential history: the boundary work
-// of the normal forces reaches the normal springs, that of the tangential forces reaches no
-// spring (engine.hpp stretch_axis). Booked apart (remap_work), the ledger of a servo-controlled
-// dense sample closes within the default tolerance at the rates where the earlier booking (all
-// of σ_gg dV as external work) left it open on every case; the remap work is the larger defect
-// (measured 0.010 of the ledger's scale against a residual of 0.0015 left). At the fastest quick rate (I =
-// 0.01) the residual is printed: the rate the servo must follow there makes the remap steps
-// larger (first order in the step's strain, measured 0.02–0.05 in the quick sweep).
-TEST(AssembliesLedger, ServoRemapWorkOfTheTangentialForcesIsBookedApart) {
+// The servo's affine remaps change every overlap at zero relative velocity: the boundary work of
+// the elastic normal forces reaches the normal springs, that of the normal dashpots and the
+// tangential forces reaches nothing the ledger holds (engine.hpp stretch_axis). Booked apart
+// (remap_work), the ledger of a servo-controlled dense sample closes within the default
+// tolerance at both quick rates. Measured: the earlier booking of all of σ_gg dV as external
+// work left it open on every servo case; booking the tangential share apart but the dashpots'
+// with the springs' left I = 0.01 at 0.0119 (and every dense quick case at I = 0.01 open,
+// 0.015–0.027); this booking, with the rows taken before the stretch (run_impl.hpp), 0.0001
+// (I = 5e-4) and 0.0013 (I = 0.01).
+TEST(AssembliesLedger, ServoRemapWorkThatReachesNoSpringIsBookedApart) {
   for (const double I : {5e-4, 1e-2}) {
     auto c = test_case(Boundary::lees_edwards, "luding_spring");
     c.inertial_number = I;
@@ -415,10 +416,10 @@ TEST(AssembliesLedger, ServoRemapWorkOfTheTangentialForcesIsBookedApart) {
       scale = std::max({scale, std::abs(E0), std::abs(E), D, std::abs(row.external_work)});
     }
     const double remap = r.rows.back().remap_work;
-    std::printf("[ledger servo] I = %.0e: max residual %.4f, remap work of the tangential forces %.4f of the scale\n", I,
+    std::printf("[ledger servo] I = %.0e: max residual %.4f, remap work booked apart %.4f of the scale\n", I,
                 r.max_ledger_residual, remap / scale);
+    EXPECT_LE(r.max_ledger_residual, 1e-2) << "I = " << I;
     if (I < 1e-3) {
-      EXPECT_LE(r.max_ledger_residual, 1e-2);
       // the term booked apart is the dominant defect the earlier booking had: > 3× what is left
       EXPECT_GT(std::abs(remap) / scale, 3 * r.max_ledger_residual) << "the remap work must matter for this test to mean anything";
     }
