@@ -426,6 +426,30 @@ TEST(AssembliesLedger, ServoRemapWorkThatReachesNoSpringIsBookedApart) {
   }
 }
 
+// The ledger flag separates a law's defect from the scheme: Iwashita–Oda's spring K_r = 2 r N J_n
+// follows the normal force, so its stored energy M²/(2K_r) changes when N does, with no work
+// done (the battery's normal-cycling and energy_ss records: energy created). In the same
+// servo-controlled dense sample where M5 closes its ledger, Iwashita–Oda's stays open by far
+// more than the tolerance. Measured in the quick sweep: Iwashita–Oda 0.09–0.27 in 8 of 8 cases,
+// the seven compared laws ≤ 0.0032 in 56 of 56.
+TEST(AssembliesLedger, FlagFiresOnALawThatCreatesEnergyNotOnTheScheme) {
+  double res_m5 = 0, res_io = 0;
+  for (const char* law : {"luding_spring", "iwashita_oda"}) {
+    auto c = test_case(Boundary::lees_edwards, law);
+    c.inertial_number = 5e-4;
+    c.strain_end = 0.1;
+    c.output_interval = 0.002;
+    const CaseResult r = run_case(sample_2d(), c);
+    ASSERT_EQ(r.status, CaseStatus::ok) << law << ": " << r.message;
+    std::printf("[ledger flag] %s: max residual %.4f (tolerance %.2g), closed %d\n", law, r.max_ledger_residual,
+                c.ledger_tolerance, r.ledger_closed ? 1 : 0);
+    (std::string(law) == "luding_spring" ? res_m5 : res_io) = r.max_ledger_residual;
+    EXPECT_EQ(r.ledger_closed, std::string(law) == "luding_spring") << law;
+  }
+  EXPECT_GT(res_io, 3 * 1e-2) << "the defect should stand well clear of the tolerance";
+  EXPECT_LT(res_m5, 1e-2);
+}
+
 // Net torques on the particles (M1) make the Love–Weber stress asymmetric: the shear stress the
 // boundary works against is σ_xg, and W_ext = ∫ γ̇ V (−σ_xg) dt must hold for it, not for σ_gx.
 TEST(AssembliesStress, AsymmetricStressOfModel1AndTheComponentTheBoundaryWorksAgainst) {
