@@ -179,7 +179,10 @@ std::vector<DidRow> decide(const SweepAnalysis& a) {
   // mechanisms (need the verdicts of the elastic-force variants). "law" is a conclusion by
   // elimination: it needs the evidence that would have named another mechanism — the Δt probes
   // of the plan for this model, and its elastic-force variant's verdict where the plan has one;
-  // while they are not finished the mechanism is "undetermined".
+  // while they are not finished the mechanism is "undetermined". An elastic-force variant the
+  // plan does not probe takes its base law's Δt evidence (the same sign law at the same Δt: only
+  // the force in its limit differs). A model the plan probes neither itself nor through its base
+  // (a spring law: no chatter to regularise) has no Δt mechanism to eliminate.
   auto probed = [&](const std::string& m) {
     for (const auto& pr : p.dt_probes)
       if (std::find(pr.models.begin(), pr.models.end(), m) != pr.models.end()) return true;
@@ -188,12 +191,17 @@ std::vector<DidRow> decide(const SweepAnalysis& a) {
   for (auto& r : rows) {
     r.mechanism = "-";
     if (r.verdict != "rate_dependent") continue;
-    if (significant(r.dt_effect, 2) && !significant(r.chatter_effect, 2)) {
+    const ModelEntry e = parse_model(r.model);
+    const DidRow* dt_evidence = &r;
+    if (!probed(r.model) && e.elastic_force && probed(e.law))
+      for (const auto& b : rows)
+        if (b.model == e.law && b.psd == r.psd && b.reference == r.reference) dt_evidence = &b;
+    if (significant(dt_evidence->dt_effect, 2) && !significant(dt_evidence->chatter_effect, 2)) {
       r.mechanism = "dt_regularisation";
       continue;
     }
-    bool evidence_missing = probed(r.model) && (r.dt_effect.n() == 0 || r.chatter_effect.n() == 0);
-    const ModelEntry e = parse_model(r.model);
+    bool evidence_missing = (probed(r.model) || dt_evidence != &r) &&
+                            (dt_evidence->dt_effect.n() == 0 || dt_evidence->chatter_effect.n() == 0);
     if (!e.elastic_force) {
       for (const auto& v : rows)
         if (v.model == r.model + "+elastic_force" && v.psd == r.psd && v.reference == r.reference) {

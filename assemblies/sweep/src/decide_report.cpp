@@ -150,6 +150,12 @@ std::string write_decision_report(const SweepAnalysis& a, const std::vector<DidR
     << kMinEffect << "; **rate_independent** if |DiD| + 2 SE < " << kEquivalenceMargin
     << " (the equivalence margin, ≈ 8 % of the steady τ/P); otherwise **undecided**. Power: the smallest |DiD| the design "
        "can call rate dependent, max(3 SE, " << kMinEffect << "), column `power`.\n\n";
+  r << "Mechanism of a rate-dependent verdict: **dt_regularisation** if the Δt effect (the same I at a smaller Δt, "
+       "against the reference) exceeds 2 SE and the same-chatter effect (another I at the same γ̇Δt) does not; "
+       "**dashpot_in_limit** if the model's elastic-force variant is rate independent; **law** by elimination, once "
+       "that evidence is finished (an elastic-force variant the plan does not probe takes its base law's Δt "
+       "evidence; a law the plan probes neither way, a spring law, has no chatter to regularise); until then "
+       "**undetermined**.\n\n";
   r << "What the strength matching equalises: the maximum rolling torque at an equal-radius contact of the mean radius "
        "(M1 μ_r/2 for its lever R_i; M2, M3 μ'_r = μ_r R̄/2; the contact-point spring μ_r/2 and k_r/4 for its lever a_i). "
        "It does not equalise: the angular stiffness (the spring laws k_r R*², EPSD c k_n μ_r² R*², the sign laws none), "
