@@ -214,6 +214,50 @@ std::vector<DidRow> decide(const SweepAnalysis& a) {
   return rows;
 }
 
+std::vector<HoldRow> hold_rows(const SweepAnalysis& a, const fs::path& sweep_dir) {
+  const Preset& p = a.plan;
+  // (model, psd, I, Δt fraction) in plan order → per-packing values
+  std::vector<HoldRow> rows;
+  std::vector<std::vector<double>> ev, tau, ke, dur;
+  for (std::size_t i = 0; i < a.cases.size(); ++i) {
+    const CaseData& c = a.cases[i];
+    if (!c.spec.hold || c.status == "missing" || c.status == "failed" || !a.steady[i].servo_ok) continue;
+    const fs::path f = case_dir(sweep_dir, c.spec) / "hold.csv";
+    if (!fs::exists(f)) continue;
+    const auto h = curve_rows(read_csv(f));
+    if (h.size() < 3) continue;
+    const double dtf = c.spec.dt_fraction > 0 ? c.spec.dt_fraction : p.dt_fraction;
+    std::size_t k = 0;
+    while (k < rows.size() && !(rows[k].model == c.spec.model && rows[k].psd == c.spec.psd &&
+                                same(rows[k].inertial_number, c.spec.inertial_number) && same(rows[k].dt_fraction, dtf)))
+      ++k;
+    if (k == rows.size()) {
+      HoldRow r;
+      r.model = c.spec.model;
+      r.label = seed_label(c.spec.model);
+      r.psd = c.spec.psd;
+      r.inertial_number = c.spec.inertial_number;
+      r.dt_fraction = dtf;
+      rows.push_back(r);
+      ev.emplace_back(); tau.emplace_back(); ke.emplace_back(); dur.emplace_back();
+    }
+    const CurveRow& first = h.front();
+    const CurveRow& mid = h[h.size() / 2];
+    const CurveRow& last = h.back();
+    ev[k].push_back(last.volumetric_strain - mid.volumetric_strain);
+    tau[k].push_back(last.tau_over_p - mid.tau_over_p);
+    ke[k].push_back(first.kinetic_energy > 0 ? last.kinetic_energy / first.kinetic_energy : std::nan(""));
+    dur[k].push_back(last.time - first.time);
+  }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    rows[k].creep_ev = replicates(ev[k]);
+    rows[k].relax_tau = replicates(tau[k]);
+    rows[k].ke_end = replicates(ke[k]);
+    rows[k].duration_s = replicates(dur[k]).mean;
+  }
+  return rows;
+}
+
 void write_decision_tables(const SweepAnalysis& a, const std::vector<DidRow>& rows, const fs::path& dir) {
   {
     CsvTable t;
@@ -254,6 +298,18 @@ void write_decision_tables(const SweepAnalysis& a, const std::vector<DidRow>& ro
       t.add({c.psd, c.claim, c.status, reason});
     }
     write_file_atomic(dir / "seed_000_claims.csv", t.to_string());
+  }
+  {
+    // the static state (hold phase): creep over the hold's second half
+    CsvTable t;
+    t.columns = {"model", "label", "psd", "inertial_number", "dt_fraction", "hold_s", "n_packings", "creep_volumetric_strain",
+                 "creep_volumetric_strain_se", "relax_tau_over_p", "relax_tau_over_p_se", "kinetic_end_over_start",
+                 "kinetic_end_over_start_se"};
+    for (const auto& h : hold_rows(a, dir))
+      t.add({h.model, h.label, h.psd, num(h.inertial_number), num(h.dt_fraction), num(h.duration_s),
+             std::to_string(h.creep_ev.n()), num(h.creep_ev.mean), num(h.creep_ev.se), num(h.relax_tau.mean),
+             num(h.relax_tau.se), num(h.ke_end.mean), num(h.ke_end.se)});
+    write_file_atomic(dir / "hold_creep.csv", t.to_string());
   }
   (void)a;
 }

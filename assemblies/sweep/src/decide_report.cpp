@@ -178,6 +178,29 @@ std::string write_decision_report(const SweepAnalysis& a, const std::vector<DidR
     }
     r << "\n";
   }
+  {
+    const auto holds = hold_rows(a, dir);
+    if (!holds.empty()) {
+      r << "### Static state: the hold phase\n\nAfter the shear the cell is held (shear stopped, servo on) for "
+        << p.hold_time << " contact times. Over the hold's second half (the first holds the decay of the shear's kinetic "
+           "energy) a law with a static state arrests; a law without one keeps creeping. Changes over that half, mean ± SE "
+           "over the packings (hold_creep.csv); two Δt at the same I show whether the creep follows Δt.\n\n"
+           "| model | PSD | I | Δt/t_c | hold (s) | n | Δε_v, second half ± SE | Δ(τ/P), second half ± SE | KE end/start ± SE |\n"
+           "|---|---|---|---|---|---|---|---|---|\n";
+      // creep changes span 1e-5 … 1e-2: three significant digits, not fixed decimals
+      auto pmg = [](const Replicates& v) {
+        if (!v.n() || !std::isfinite(v.mean)) return std::string("–");
+        char b[64];
+        std::snprintf(b, sizeof b, "%+.3g ± %.2g", v.mean, v.se);
+        return std::string(b);
+      };
+      for (const auto& h : holds)
+        r << "| " << name_of(h.model) << " | " << h.psd << " | " << g3(h.inertial_number) << " | " << g3(h.dt_fraction) << " | "
+          << g3(h.duration_s) << " | " << h.creep_ev.n() << " | " << pmg(h.creep_ev) << " | " << pmg(h.relax_tau) << " | "
+          << pmg(h.ke_end) << " |\n";
+      r << "\n";
+    }
+  }
   r << "### Seed 000's claims\n\n| PSD | claim | status | verdicts |\n|---|---|---|---|\n";
   for (const auto& c : seed_000_claims(rows)) r << "| " << c.psd << " | " << c.claim << " | **" << c.status << "** | " << c.reason << " |\n";
   r << "\n";

@@ -79,6 +79,22 @@ struct SeedClaim {
 };
 std::vector<SeedClaim> seed_000_claims(const std::vector<DidRow>& rows);
 
+// The static state in an assembly (issue 9): every case with a hold phase (the plan's
+// hold_time_tc > 0: the shear stops, the servo goes on) is read from its hold.csv. Over the
+// hold's second half — the first holds the decay of the shear's kinetic energy — a law with a
+// static state arrests, a sign law keeps creeping: the changes of ε_v and of τ/P there, mean ±
+// SE over the packings, per (model, psd, inertial number, Δt fraction): the plan's fastest rate
+// at its Δt and each Δt probe (two Δt at the same I).
+struct HoldRow {
+  std::string model, label, psd;
+  double inertial_number = 0, dt_fraction = 0;
+  double duration_s = 0;    // the hold's length (mean over the packings), s
+  Replicates creep_ev;      // ε_v(end) − ε_v(mid), −
+  Replicates relax_tau;     // τ/P(end) − τ/P(mid), −
+  Replicates ke_end;        // kinetic energy at the end / at the start of the hold, −
+};
+std::vector<HoldRow> hold_rows(const SweepAnalysis& a, const fs::path& sweep_dir);
+
 // The pictures of the decision: small multiples of τ/P(γ) (a panel per model, its rates
 // overlaid, mean ± one standard deviation over the packings) and DiD per model with ±2 SE
 // error bars, as gnuplot scripts and data in dir/plots (PNG when gnuplot is on PATH); and the
