@@ -6,7 +6,7 @@
 // model; bad input is refused before any work. The resume/failure/table tests drive the sweep
 // with a synthetic backend (SyntheticBackend below: analytic curves, no physics) because what
 // they test is the sweep's bookkeeping; one test runs the real solver on the `tiny` preset when
-// this build has it.
+// this build has it, and one runs it with a hold phase (a spring law arrests, a sign law creeps).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -20,6 +20,7 @@
 
 #include "rollbench/laws/registry.hpp"
 #include "rollbench/sweep/analysis.hpp"
+#include "rollbench/sweep/decide.hpp"
 #include "rollbench/sweep/io.hpp"
 #include "rollbench/sweep/plan.hpp"
 #include "rollbench/sweep/report.hpp"
@@ -383,4 +384,40 @@ TEST(SweepSolver, TinySweepRunsAndDoesNotDependOnConcurrency) {
   EXPECT_EQ(rows.size(), p.models.size());
   fs::remove_all(d1);
   fs::remove_all(d2);
+}
+
+// The static state in an assembly (decide.hpp hold_rows) on the real solver: after the shear
+// stops (servo on), M5's spring arrests the packing, M3's sign law (no static state) lets it keep
+// compacting. Tiny preset, one PSD, two packings, a hold of 2000 contact times after the faster
+// rate. Measured when written, over the hold's second half: Δε_v 3e-9 (M5) and −2.0e-6 (M3),
+// Δ(τ/P) −7.5e-7 (M5) and −0.0044 (M3) (the decisive run's 512 disks: ~1e-7 and 2e-4 … 1e-3).
+TEST(SweepSolver, HoldPhaseSpringArrestsSignLawCreeps) {
+  if (!rs::solver_available()) GTEST_SKIP() << "solver not built in this tree";
+  auto p = rs::make_preset("tiny");
+  p.psds.resize(1);
+  p.inertial_numbers = {0.0025, 0.005};
+  p.hold_time = 2000;
+  p.n_packings = 2;
+  p.jobs = 2;
+  rs::validate(p);
+  const auto d = fresh_dir("hold");
+  auto backend = rs::make_solver_backend();
+  rs::run_sweep(p, {d, false, true}, *backend);
+  const auto holds = rs::hold_rows(rs::analyse_sweep(p, d), d);
+  double creep_m5 = std::nan(""), creep_m3 = std::nan(""), relax_m5 = std::nan(""), relax_m3 = std::nan("");
+  for (const auto& h : holds) {
+    std::printf("[hold] %s: n %d, d eps_v %.3g +- %.2g, d tau/P %.3g, KE end/start %.3g\n", h.model.c_str(),
+                h.creep_ev.n(), h.creep_ev.mean, h.creep_ev.se, h.relax_tau.mean, h.ke_end.mean);
+    EXPECT_EQ(h.creep_ev.n(), 2) << h.model;
+    if (h.model == "luding_spring") creep_m5 = h.creep_ev.mean, relax_m5 = h.relax_tau.mean;
+    if (h.model == "relative_constant_torque") creep_m3 = h.creep_ev.mean, relax_m3 = h.relax_tau.mean;
+  }
+  ASSERT_TRUE(std::isfinite(creep_m5) && std::isfinite(creep_m3)) << "both models must have hold rows";
+  // a spring law with a static state arrests: its volume and stress stay put ...
+  EXPECT_LT(std::abs(creep_m5), 1e-7);
+  EXPECT_LT(std::abs(relax_m5), 1e-4);
+  // ... a sign law keeps compacting and relaxing, by more than 10× those bounds
+  EXPECT_GT(std::abs(creep_m3), 1e-6);
+  EXPECT_GT(std::abs(relax_m3), 1e-3);
+  fs::remove_all(d);
 }
