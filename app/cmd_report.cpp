@@ -62,9 +62,9 @@ void append_committed_decision(const std::filesystem::path& report_md) {
   std::string add = "\n# Committed results of the decisive preset (not recomputed by this run)\n\n";
   if (!std::filesystem::exists(res / "verdict.md")) {
     add += "No committed decisive results in `" + res.string() +
-           "` yet. Run `rollbench sweep --preset decisive --out results/seed000 --resume` (resumable; README).\n";
+           "` yet. Run `results/seed000/run.sh` (the decisive preset into results/seed000/sweep, resumable; README).\n";
   } else {
-    add += "From `results/seed000/` (the sweep folder of `rollbench sweep --preset decisive`), as committed; its "
+    add += "From `results/seed000/` (its sweep folder `sweep/`, of `rollbench sweep --preset decisive`), as committed; its "
            "provenance (command, commits, dates, machine, wall time) is in `results/seed000/RUN.md`. Figures are relative "
            "to that folder.\n\n";
     add += sweep::read_file(res / "verdict.md");
