@@ -25,7 +25,7 @@ cmd="rollbench sweep --preset decisive --out results/seed000/sweep --resume --jo
 sweep="$here/sweep"
 publish() {  # the decision of the cases finished so far, copied up next to RUN.md
   "$bin" sweep --preset decisive --out "$sweep" --tables-only >/dev/null 2>&1 || return 0
-  for f in verdict.csv verdict.md did_packings.csv seed_000_claims.csv hold_creep.csv; do if [[ -f "$sweep/$f" ]]; then cp "$sweep/$f" "$here/$f"; fi; done
+  for f in verdict.csv verdict.md did_packings.csv seed_000_claims.csv hold_creep.csv decorrelation.csv; do if [[ -f "$sweep/$f" ]]; then cp "$sweep/$f" "$here/$f"; fi; done
   rm -rf "$here/plots"; cp -r "$sweep/plots" "$here/plots"
 }
 start=$(date -u +%FT%TZ); t0=$(date +%s)

@@ -175,4 +175,17 @@ double max_windowed_slope(const std::vector<double>& x, const std::vector<double
   return best;
 }
 
+double decorrelation_strain(const std::vector<double>& x_a, const std::vector<double>& y_a, const std::vector<double>& x_b,
+                            const std::vector<double>& y_b, double threshold) {
+  check_samples(x_a, y_a, "decorrelation_strain");
+  check_samples(x_b, y_b, "decorrelation_strain");
+  if (!(threshold > 0)) throw std::invalid_argument("decorrelation_strain: threshold " + std::to_string(threshold) + ", need > 0");
+  for (std::size_t k = 0; k < x_a.size(); ++k) {
+    if (x_a[k] < x_b.front()) continue;
+    if (x_a[k] > x_b.back()) break;
+    if (std::abs(y_a[k] - interpolate(x_b, y_b, x_a[k])) > threshold) return x_a[k];
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace rollbench::sweep

@@ -258,6 +258,56 @@ std::vector<HoldRow> hold_rows(const SweepAnalysis& a, const fs::path& sweep_dir
   return rows;
 }
 
+std::vector<DecorrelationRow> decorrelation_rows(const SweepAnalysis& a) {
+  const Preset& p = a.plan;
+  std::vector<DecorrelationRow> rows;
+  if (p.inertial_numbers.size() < 2) return rows;
+  const double I_s = p.inertial_numbers.front(), I_f = p.inertial_numbers.back(), dt0 = p.dt_fraction;
+  auto usable_case = [&](const std::string& m, const std::string& psd, int k, double I, double dtf) -> const CaseData* {
+    for (std::size_t i = 0; i < a.cases.size(); ++i) {
+      const CaseData& c = a.cases[i];
+      const double f = c.spec.dt_fraction > 0 ? c.spec.dt_fraction : dt0;
+      if (c.spec.model == m && c.spec.psd == psd && c.spec.packing == k && same(c.spec.inertial_number, I) && same(f, dtf))
+        return a.steady[i].usable && a.steady[i].servo_ok ? &c : nullptr;
+    }
+    return nullptr;
+  };
+  double dt_probe = 0;  // the smaller Δt at the fastest rate, if the plan probes one
+  for (const auto& pr : p.dt_probes)
+    if (same(pr.inertial_number, I_f)) dt_probe = pr.dt_fraction;
+  for (const auto& d : p.psds)
+    for (const auto& m : p.models)
+      for (const std::string pair : {"dt", "rate"}) {
+        if (pair == "dt" && dt_probe == 0) continue;
+        DecorrelationRow r;
+        r.model = m;
+        r.label = seed_label(m);
+        r.psd = d.name;
+        r.pair = pair;
+        std::vector<double> strains, thresholds;
+        for (int k = 0; k < p.n_packings; ++k) {
+          const CaseData* ca = pair == "dt" ? usable_case(m, d.name, k, I_f, dt0) : usable_case(m, d.name, k, I_s, dt0);
+          const CaseData* cb = pair == "dt" ? usable_case(m, d.name, k, I_f, dt_probe) : usable_case(m, d.name, k, I_f, dt0);
+          if (!ca || !cb) continue;
+          const auto ga = column(ca->curve, &CurveRow::gamma), ya = column(ca->curve, &CurveRow::tau_over_p);
+          std::vector<double> steady;
+          for (std::size_t q = 0; q < ga.size(); ++q)
+            if (ga[q] >= p.steady_from) steady.push_back(ya[q]);
+          const double thr = replicates(steady).sd;
+          if (!(thr > 0)) continue;
+          const double g = decorrelation_strain(ga, ya, column(cb->curve, &CurveRow::gamma), column(cb->curve, &CurveRow::tau_over_p), thr);
+          thresholds.push_back(thr);
+          if (std::isfinite(g)) strains.push_back(g);
+          else ++r.n_never;
+        }
+        if (thresholds.empty()) continue;
+        r.strain = replicates(strains);
+        r.threshold = replicates(thresholds);
+        rows.push_back(std::move(r));
+      }
+  return rows;
+}
+
 void write_decision_tables(const SweepAnalysis& a, const std::vector<DidRow>& rows, const fs::path& dir) {
   {
     CsvTable t;
@@ -310,6 +360,16 @@ void write_decision_tables(const SweepAnalysis& a, const std::vector<DidRow>& ro
              std::to_string(h.creep_ev.n()), num(h.creep_ev.mean), num(h.creep_ev.se), num(h.relax_tau.mean),
              num(h.relax_tau.se), num(h.ke_end.mean), num(h.ke_end.se)});
     write_file_atomic(dir / "hold_creep.csv", t.to_string());
+  }
+  {
+    // paired curves: the strain up to which two curves of one packing are one trajectory
+    CsvTable t;
+    t.columns = {"model", "label", "psd", "pair", "n_packings", "decorrelation_strain", "decorrelation_strain_se",
+                 "threshold_tau_over_p", "n_never"};
+    for (const auto& r : decorrelation_rows(a))
+      t.add({r.model, r.label, r.psd, r.pair, std::to_string(r.strain.n() + r.n_never), num(r.strain.mean),
+             num(r.strain.se), num(r.threshold.mean), std::to_string(r.n_never)});
+    write_file_atomic(dir / "decorrelation.csv", t.to_string());
   }
   (void)a;
 }

@@ -201,6 +201,25 @@ std::string write_decision_report(const SweepAnalysis& a, const std::vector<DidR
       r << "\n";
     }
   }
+  {
+    const auto dec = decorrelation_rows(a);
+    if (!dec.empty()) {
+      r << "### Paired curves: how far one packing's curves are one trajectory\n\nEvery rate and Δt of a packing start "
+           "from the same sample. The decorrelation strain of a pair is the first strain at which their τ/P differ by "
+           "more than one standard deviation of τ/P over the steady window (the curve's own fluctuation); pair **dt**: "
+           "the fastest rate at two Δt (chaos alone), pair **rate**: the slowest and the fastest rate. Mean ± SE over the "
+           "packings (decorrelation.csv); 'never' counts packings whose pair stays within the threshold.\n\n"
+           "| model | PSD | pair | n | decorrelation strain ± SE | threshold (τ/P) | never |\n|---|---|---|---|---|---|---|\n";
+      for (const auto& x : dec) {
+        char b[96];
+        if (x.strain.n()) std::snprintf(b, sizeof b, "%.3g ± %.2g", x.strain.mean, x.strain.se);
+        else std::snprintf(b, sizeof b, "–");
+        r << "| " << name_of(x.model) << " | " << x.psd << " | " << x.pair << " | " << x.strain.n() + x.n_never << " | " << b
+          << " | " << g3(x.threshold.mean) << " | " << x.n_never << " |\n";
+      }
+      r << "\n";
+    }
+  }
   r << "### Seed 000's claims\n\n| PSD | claim | status | verdicts |\n|---|---|---|---|\n";
   for (const auto& c : seed_000_claims(rows)) r << "| " << c.psd << " | " << c.claim << " | **" << c.status << "** | " << c.reason << " |\n";
   r << "\n";

@@ -146,6 +146,30 @@ TEST(RateDependenceIndex, DifferentGridsLinearCurves) {
 
 // A piecewise-constant curve with value v_k in block k: block means are exact, mean = Σv/n,
 // error = sd/sqrt(n).
+// Two curves that part exponentially, y_b − y_a = ε e^{γ/γ0}, cross a threshold T at the closed
+// form γ* = γ0 ln(T/ε); the function returns the first sample of curve a past γ*, on a grid of
+// spacing h, so within h of it. Curves that never part give NaN; b on another grid is interpolated.
+TEST(DecorrelationStrain, ExponentialDivergenceClosedForm) {
+  const double g0 = 0.02, eps = 1e-4, T = 0.05, h = 1e-3;
+  std::vector<double> ga, ya, gb, yb;
+  for (int k = 0; k <= 300; ++k) {
+    const double g = k * h;
+    ga.push_back(g);
+    ya.push_back(0.3 + 0.01 * std::sin(40 * g));
+  }
+  for (int k = 0; k <= 700; ++k) {  // a finer grid for b: interpolated
+    const double g = k * 0.3 / 700;
+    gb.push_back(g);
+    yb.push_back(0.3 + 0.01 * std::sin(40 * g) + eps * std::exp(g / g0));
+  }
+  const double expected = g0 * std::log(T / eps);  // 0.1243
+  const double got = rs::decorrelation_strain(ga, ya, gb, yb, T);
+  EXPECT_GE(got, expected - 1e-4);  // b's interpolation error (h_b² × curvature) is ~1e-6
+  EXPECT_LE(got, expected + h + 1e-4);
+  EXPECT_TRUE(std::isnan(rs::decorrelation_strain(ga, ya, ga, ya, T)));
+  EXPECT_THROW(rs::decorrelation_strain(ga, ya, gb, yb, 0.0), std::invalid_argument);
+}
+
 TEST(BlockAverage, PiecewiseConstantClosedForm) {
   const std::vector<double> v{0.30, 0.34, 0.28, 0.32};
   std::vector<double> g, y;

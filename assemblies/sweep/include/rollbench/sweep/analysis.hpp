@@ -79,6 +79,14 @@ struct InertialRheology {
   }
 };
 
+// The decorrelation strain of two curves that start from the same sample (the same packing at
+// two Δt, or at two rates): the first strain of curve a's samples at which |y_a − y_b| (curve b
+// interpolated linearly onto a's strain) exceeds `threshold`; NaN if it never does within the
+// strain range both curves cover. Up to that strain the two runs are one trajectory and can be
+// compared point by point.
+double decorrelation_strain(const std::vector<double>& x_a, const std::vector<double>& y_a, const std::vector<double>& x_b,
+                            const std::vector<double>& y_b, double threshold);
+
 // Largest slope dy/dγ of a least-squares line through `window` consecutive samples (the
 // dilatancy rate dε_v/dγ when y = ε_v). NaN if fewer samples than window.
 double max_windowed_slope(const std::vector<double>& x, const std::vector<double>& y, int window);

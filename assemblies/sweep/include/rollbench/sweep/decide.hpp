@@ -95,6 +95,22 @@ struct HoldRow {
 };
 std::vector<HoldRow> hold_rows(const SweepAnalysis& a, const fs::path& sweep_dir);
 
+// Paired small-strain curves (issue 9): every rate and every Δt of one packing start from the
+// same sample, so two curves of one packing are one trajectory until they decorrelate. Per
+// (model, psd) and pair — "dt" (the fastest rate at the plan's Δt and at a probe's smaller Δt:
+// chaos alone) and "rate" (the slowest and the fastest rate at the plan's Δt: chaos and the rate
+// effect) — the decorrelation strain (analysis.hpp decorrelation_strain) of τ/P with the
+// threshold one standard deviation of τ/P's samples over the steady window of the first curve
+// (its own fluctuation), mean ± SE over the packings where both curves are usable. Packings
+// whose curves never part within the window are counted apart (n_never).
+struct DecorrelationRow {
+  std::string model, label, psd, pair;  // pair: "dt" | "rate"
+  Replicates strain;     // γ_dec per packing, −
+  Replicates threshold;  // the threshold used per packing (τ/P), −
+  int n_never = 0;       // packings whose curves stay within the threshold up to the window's end
+};
+std::vector<DecorrelationRow> decorrelation_rows(const SweepAnalysis& a);
+
 // The pictures of the decision: small multiples of τ/P(γ) (a panel per model, its rates
 // overlaid, mean ± one standard deviation over the packings) and DiD per model with ±2 SE
 // error bars, as gnuplot scripts and data in dir/plots (PNG when gnuplot is on PATH); and the
