@@ -27,8 +27,11 @@
 //    (> 2 SE) and E_chat is not — the effect follows Δt/γ̇, not I;
 //  - the elastic-force variant ("+elastic_force"): "dashpot_in_limit" when the total-force law
 //    is rate_dependent and its elastic-force variant is rate_independent;
-//  - otherwise, for a rate_dependent verdict, "law" (a genuine effect of the law's form); "-"
-//    for other verdicts.
+//  - otherwise, for a rate_dependent verdict, "law" (a genuine effect of the law's form), by
+//    elimination once that evidence is finished ("undetermined" until then; an elastic-force
+//    variant the plan does not probe takes its base law's Δt evidence); "-" for other verdicts.
+// The hold phase (hold_rows) and the paired curves' decorrelation (decorrelation_rows) are
+// reported beside the verdicts; they do not enter them.
 #pragma once
 
 #include <string>
