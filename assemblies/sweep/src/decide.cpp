@@ -8,15 +8,12 @@
 #include <set>
 #include <tuple>
 
+#include "report_detail.hpp"
+
 namespace rollbench::sweep {
 namespace {
 
-std::vector<double> column(const std::vector<CurveRow>& c, double CurveRow::*m) {
-  std::vector<double> v;
-  v.reserve(c.size());
-  for (const auto& r : c) v.push_back(r.*m);
-  return v;
-}
+using report_detail::column;
 
 // Window means of one usable case whose servo held.
 struct CaseMeans {

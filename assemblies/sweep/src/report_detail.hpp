@@ -1,5 +1,5 @@
 // rollbench sweep — small helpers shared by the report's units (report_analysis.cpp,
-// report_tables.cpp, report.cpp): lookups into a SweepAnalysis and number formatting. Internal
+// report_tables.cpp, report.cpp, decide.cpp): lookups into a SweepAnalysis and number formatting. Internal
 // to the sweep library (not installed, not part of report.hpp).
 #pragma once
 
