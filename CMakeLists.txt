@@ -57,3 +57,7 @@ endif()
 if(ROLLBENCH_BUILD_TESTS)
   add_subdirectory(docs)
 endif()
+# The one-place test: a test-only law through every consumer (tests/one_place/CMakeLists.txt).
+if(ROLLBENCH_BUILD_TESTS AND ROLLBENCH_BUILD_APP)
+  add_subdirectory(tests/one_place)
+endif()

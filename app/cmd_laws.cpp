@@ -76,7 +76,7 @@ std::string expected_words(const Expectation& e) {
 template <class Law>
 std::optional<LawTraitsView> traits_view() {
   if constexpr (TorqueLawTraits<Law>)
-    return LawTraitsView{Law::info.name, Law::label, Law::expected, Law::limit_force, on_fast_list<Law>};
+    return traits_view_of<Law>();
   else
     return std::nullopt;
 }
@@ -187,7 +187,7 @@ void add_laws_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("laws", "list every contact law, or show one with its parameters, state and traits");
   static std::string name;
   static bool markdown = false, json = false;
-  cmd->add_option("name", name, "law to show, e.g. luding_spring, or kind:name (rolling:none, twisting:none)");
+  cmd->add_option("name", name, "law to show, e.g. " + RollingLaws::name_with_label("M5") + ", or kind:name (rolling:none, twisting:none)");
   auto* md = cmd->add_flag("--markdown", markdown, "every law as the README's law table (Markdown)");
   cmd->add_flag("--json", json, "every law with its parameters and traits as JSON")->excludes(md);
   cmd->callback([] {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "rollbench/laws/registry.hpp"
 #include "rollbench/verification/battery.hpp"
 
 namespace rollbench::app {
@@ -18,7 +19,7 @@ void add_verify_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("verify", "run the single-contact verification battery for every law");
   static std::vector<std::string> laws, protocols;
   static std::string out = "out/verify";
-  cmd->add_option("--law", laws, "law(s) to run (default: all); e.g. --law epsd");
+  cmd->add_option("--law", laws, "law(s) to run (default: all); e.g. --law " + RollingLaws::name_with_label("M5"));
   cmd->add_option("--protocol", protocols, "protocol(s) to run (default: all); e.g. --protocol hysteresis");
   cmd->add_option("--out", out, "output folder")->capture_default_str();
   cmd->callback([] {

@@ -8,7 +8,7 @@
 // (2×2×2, 5×5×4 in 3D; 3×3, 10×10, 32×31 in 2D). Tiling a periodic packing reproduces its
 // contacts exactly across the seams, so every size has the same local structure and the cost
 // differences are the solver's, not the packing's. Shear: Lees–Edwards at inertial number
-// 1e-3, constant volume, rolling Model 5 (`luding_spring`) with the registry's defaults.
+// 1e-3, constant volume, rolling Model 5 (the law labelled M5) with the registry's defaults.
 // The run length gives every size at least ~5e6 particle-steps (N = 10⁶: 20 steps), so
 // neighbour rebuilds are included at the solver's own rate (steps_per_rebuild says how often).
 //
@@ -34,7 +34,7 @@ namespace asmb = rollbench::assemblies;
 
 asmb::ModelSpec bench_model() {
   asmb::ModelSpec m;
-  m.rolling = "luding_spring";
+  m.rolling = RollingLaws::name_with_label("M5");
   return m;
 }
 

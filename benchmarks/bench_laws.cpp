@@ -3,7 +3,7 @@
 //
 // The laws are taken from the registry's variants (registry.hpp), so a law added there is
 // benchmarked without touching this file: every rolling law with the preferred twisting law,
-// and every twisting law with Model 5 (`luding_spring`). Normal and tangential laws are the
+// and every twisting law with Model 5 (the rolling law labelled M5). Normal and tangential laws are the
 // linear spring–dashpot and the spring–dashpot–slider (the race's contact). Counters:
 //   ns_per_contact  wall time per contact evaluation
 //   slip_t, slip_r  fraction of evaluations whose tangential / rolling law took its slip branch
@@ -31,25 +31,20 @@ void for_each_alternative(F&& f) {
   }(std::make_index_sequence<std::variant_size_v<Variant>>{});
 }
 
-// The twisting law paired with every rolling law: Luding's torsion if registered, else the
-// first law that is not `none`, else `none`.
+// The twisting law paired with every rolling law: the first twisting spring–dashpot–slider
+// (response elastic_plastic, like Model 5's), else the first law with a torque, else the free one.
 template <class Variant>
 constexpr std::size_t preferred_twisting_index() {
   constexpr std::size_t n = std::variant_size_v<Variant>;
-  std::size_t pick = 0;
-  bool found_real = false;
+  std::size_t pick = n, first_real = n;
   [&]<std::size_t... I>(std::index_sequence<I...>) {
-    auto consider = [&](std::size_t idx, std::string_view name) {
-      if (name == "luding_torsion") {
-        pick = idx;
-        found_real = true;
-      } else if (!found_real && name != "none" && pick == 0) {
-        pick = idx;
-      }
+    auto consider = [&](std::size_t idx, const Expectation& e) {
+      if (e.response == Response::elastic_plastic && pick == n) pick = idx;
+      if (e.response != Response::free && first_real == n) first_real = idx;
     };
-    (consider(I, std::variant_alternative_t<I, Variant>::info.name), ...);
+    (consider(I, std::variant_alternative_t<I, Variant>::expected), ...);
   }(std::make_index_sequence<n>{});
-  return pick;
+  return pick < n ? pick : (first_real < n ? first_real : 0);
 }
 
 using PreferredTwisting = std::variant_alternative_t<preferred_twisting_index<TwistingLaw>(), TwistingLaw>;
@@ -145,12 +140,13 @@ const bool registered = [] {
                                          R::info.name);
   });
   // every registered twisting law, with Model 5 rolling
+  using M5 = LawWithLabel<RollingLaw, "M5">;
   for_each_alternative<TwistingLaw>([](auto t) {
     using W = typename decltype(t)::type;
-    register_model<LudingSpring, W>("twisting+luding_spring", W::info.name);
+    register_model<M5, W>("twisting+M5", W::info.name);
   });
   // the wall is a body of infinite radius: the same code path, Model 5 against a flat wall
-  register_model<LudingSpring, PreferredTwisting>("wall", "luding_spring", true);
+  register_model<M5, PreferredTwisting>("wall", "M5", true);
   return true;
 }();
 

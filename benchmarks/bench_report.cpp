@@ -168,14 +168,14 @@ std::string contact_section(const std::vector<json>& runs, double peak1) {
          << fmt(r.slip_r, "%.2f") << " |\n";
     md << "\n";
   }
-  // Roofline of the kernel alone: a hand count of the luding_spring path (benchmarks/README.md)
+  // Roofline of the kernel alone: a hand count of the Model 5 path (benchmarks/README.md)
   // gives about 310 flops per contact in stick (sqrt and division counted as one flop).
-  // The race's contact: luding_spring rolling, no twisting (series "twisting+luding_spring", law "none").
-  if (series.count("twisting+luding_spring") && series["twisting+luding_spring"].count("none") && std::isfinite(peak1)) {
-    const double ns = series["twisting+luding_spring"]["none"].stick;
+  // The race's contact: Model 5 rolling, no twisting (series "twisting+M5", law "none").
+  if (series.count("twisting+M5") && series["twisting+M5"].count("none") && std::isfinite(peak1)) {
+    const double ns = series["twisting+M5"]["none"].stick;
     const double flops = 310.0;
     const double achieved = flops / (ns * 1e-9);
-    md << "Arithmetic: ≈ 310 flops per contact of the race's model (linear normal, slider, `luding_spring`, "
+    md << "Arithmetic: ≈ 310 flops per contact of the race's model (linear normal, slider, Model 5 rolling, "
           "no twisting; hand count in benchmarks/README.md) at "
        << fmt(ns, "%.1f") << " ns is " << fmt(achieved / 1e9, "%.2f") << " GFlop/s, "
        << fmt(100 * achieved / peak1, "%.0f") << " % of the measured one-core peak. The batch fits in L2, "
@@ -284,6 +284,7 @@ std::string rolling_laws_section(const std::vector<json>& runs) {
   // (case, N, normal) -> law label -> repetitions
   std::map<std::tuple<std::string, long, std::string>, std::map<std::string, Law>> t;
   std::vector<std::string> order;
+  std::map<std::string, double> rank;  // law label -> model_order
   for (const auto& b : runs) {
     std::smatch m;
     const std::string name = b.value("name", "");
@@ -294,14 +295,15 @@ std::string rolling_laws_section(const std::vector<json>& runs) {
     l.fast = num(b, "fast_path");
     l.z = num(b, "contacts_per_particle");
     if (std::find(order.begin(), order.end(), m[4].str()) == order.end()) order.push_back(m[4]);
+    // the bench's registration order (its counter model_order; repetitions interleaved at
+    // random arrive in any order); runs without the counter keep their order of arrival
+    const double rank_of = num(b, "model_order");
+    if (std::isfinite(rank_of)) rank.emplace(m[4], rank_of);
   }
   if (t.empty()) return "";
-  // the bench's registration order (repetitions interleaved at random arrive in any order)
-  static const std::vector<std::string> canonical{"M1", "M2", "M3", "M3_elastic", "M4", "M5", "contact_point_spring", "epsd", "none"};
-  auto rank = [&](const std::string& l) {
-    return static_cast<std::size_t>(std::find(canonical.begin(), canonical.end(), l) - canonical.begin());
-  };
-  std::stable_sort(order.begin(), order.end(), [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  auto rank_or_last = [&](const std::string& l) { return rank.count(l) ? rank.at(l) : INFINITY; };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](const std::string& a, const std::string& b) { return rank_or_last(a) < rank_or_last(b); });
   auto median = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
@@ -312,7 +314,7 @@ std::string rolling_laws_section(const std::vector<json>& runs) {
      << "2D Lees–Edwards shear under the stress servo with the sweep's parameters (bench_rolling_laws.cpp). "
         "Median ns per particle-step over the repetitions (run with "
         "`--benchmark_repetitions=R --benchmark_enable_random_interleaving=true`, so that the laws share the "
-        "machine's drift) and its ratio to Model 5 (`luding_spring`) with the same normal law and N: wall time "
+        "machine's drift) and its ratio to Model 5 with the same normal law and N: wall time "
         "of the step loop, and CPU time of the process (on a loaded machine the wall time also counts waiting "
         "for a core). Target (issue 9): every law on the fast path, within 1.3× of M5.\n\n";
   for (const auto& [key, laws] : t) {

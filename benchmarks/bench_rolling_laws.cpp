@@ -9,13 +9,12 @@
 // disks: the same local structure, so size is the only difference). Every law runs the same
 // number of steps from the same sample (10,000 steps, shear strain ≈ 0.6).
 //
-// Normal laws: `linear_spring_dashpot` (k_n, e = 0.5: the sweep's) and `luding_adhesive`
-// (Luding 2008, seed 000's normal law: k_1 = k_n, k_p = 5 k_n, k_c = 0.1 k_n, φ_f = 0.05,
-// γ_n = the linear law's restitution damping for e = 0.5 at the mean pair mass).
+// Normal laws: every normal law of the solver's fast path (registry.hpp FastNormalLaws), set up
+// as the sweep sets up its preset's normal law (sweep::model_spec: k_n = κ P, e = 0.5, the
+// preset's plastic ratio and depth).
 //
-// Rolling laws (label: registry name): M1 spin_torque_total_force, M2 spin_torque_elastic_force,
-// M3 relative_constant_torque, M3_elastic (its use_elastic_force = 1), M4 kuhn_bagi_spring,
-// M5 luding_spring, contact_point_spring, epsd, none.
+// Rolling laws: the sweep's comparison models, named by seed 000's label where the law has one
+// (M1..M5), Model 3 with its use_elastic_force = 1 ("M3_elastic"), and the free reference.
 //
 // Time reported: the step loop's wall time per step (manual time); counters
 // ns_per_particle_step (wall), cpu_ns_per_particle_step (the process's CPU time: robust to a
@@ -36,7 +35,7 @@
 
 #include "rollbench/assemblies/assemblies.hpp"
 #include "rollbench/sweep/plan.hpp"
-#include "rollbench/util/constants.hpp"
+#include "rollbench/sweep/solver_backend.hpp"
 
 namespace rollbench::bench {
 namespace {
@@ -59,24 +58,11 @@ const sweep::Preset& preset() {
 const sweep::SizeDistribution& psd() { return sweep::psd_of(preset(), "narrow"); }
 double k_n() { return preset().stiffness_level * preset().pressure; }
 
+// The sweep's contact model (sweep::model_spec) with the normal law `normal`.
 asmb::ModelSpec model_spec(const std::string& normal, const std::string& rolling_entry, double mean_radius, double mu) {
-  const sweep::Preset& p = preset();
-  asmb::ModelSpec m;
-  const double kn = k_n();
-  m.normal = normal;
-  if (normal == "luding_adhesive") {
-    // γ_n = 2 sqrt(m_eff k_n)(−ln e)/sqrt(π² + ln² e) at the mean pair mass (unit depth)
-    const double m_mean = p.density * kPi * mean_radius * mean_radius;
-    const double l = std::log(p.restitution);
-    const double gamma = 2.0 * std::sqrt(0.5 * m_mean * kn) * (-l) / std::sqrt(kPi * kPi + l * l);
-    m.normal_params = {{"k_1", kn}, {"k_p", 5 * kn}, {"k_c", 0.1 * kn}, {"phi_f", 0.05}, {"gamma_n", gamma}};
-  } else {
-    m.normal_params = {{"k_n", kn}, {"e", p.restitution}};
-  }
-  m.tangential_params = {{"k_t", p.kt_over_kn * kn}, {"mu_s", mu}, {"mu_d", mu}};
-  m.rolling = sweep::parse_model(rolling_entry).law;
-  m.rolling_params = sweep::rolling_params(p, rolling_entry, kn, mean_radius);
-  return m;
+  sweep::Preset p = preset();
+  p.normal_law = normal;
+  return sweep::model_spec(p, rolling_entry, mean_radius, mu);
 }
 
 // The sweep's sample preparation (its solver backend: frictionless, rolling none), 256 disks.
@@ -92,7 +78,7 @@ const asmb::Sample& base_sample() {
     c.density = p.density;
     c.boundary = asmb::Boundary::lees_edwards;
     c.pressure = p.pressure;
-    c.model = model_spec("linear_spring_dashpot", RollingLaws::free_law(), 0.5 * psd().mean_diameter(), 0.0);
+    c.model = model_spec(NormalLaws::default_name(), RollingLaws::free_law(), 0.5 * psd().mean_diameter(), 0.0);
     c.dt_factor = p.dt_fraction;
     c.seed = p.seed;
     s = std::make_unique<asmb::Sample>(asmb::prepare_sample(c));
@@ -127,7 +113,9 @@ const asmb::Sample& sample(int tiles) {
   return *s;
 }
 
-void rolling_law_step(benchmark::State& st, int tiles, const std::string& normal, const std::string& rolling) try {
+// `order`: the model's place in benched_models(), the report's row order (counter model_order).
+void rolling_law_step(benchmark::State& st, int tiles, const std::string& normal, const std::string& rolling,
+                      std::size_t order) try {
   const asmb::Sample& smp = sample(tiles);
   const sweep::Preset& p = preset();
   asmb::CaseConfig cfg;
@@ -161,6 +149,7 @@ void rolling_law_step(benchmark::State& st, int tiles, const std::string& normal
   st.counters["contacts_per_particle"] = t.contacts_per_particle;
   st.counters["fast_path"] = r.fast_path ? 1.0 : 0.0;
   st.counters["status_ok"] = r.status == asmb::CaseStatus::ok ? 1.0 : 0.0;
+  st.counters["model_order"] = static_cast<double>(order);
 } catch (const std::exception& ex) {
   st.SkipWithError(ex.what());
 }
@@ -180,12 +169,15 @@ std::vector<std::pair<std::string, std::string>> benched_models() {
 
 const bool registered = [] {
   for (int tiles : {1, 3}) {
-    for (const char* normal : {"linear_spring_dashpot", "luding_adhesive"}) {
-      for (const auto& [label, r] : benched_models()) {
+    for (const std::string& normal : law_names(FastNormalLaws{})) {
+      const auto models = benched_models();
+      for (std::size_t k = 0; k < models.size(); ++k) {
+        const auto& [label, r] = models[k];
         const std::string name = "rolling_laws/2d_lees_edwards/N:" + std::to_string(256 * tiles * tiles) + "/normal:" +
                                  normal + "/rolling:" + label;
         const std::string nm = normal, rl = r;
-        benchmark::RegisterBenchmark(name.c_str(), [tiles, nm, rl](benchmark::State& st) { rolling_law_step(st, tiles, nm, rl); })
+        benchmark::RegisterBenchmark(name.c_str(),
+                                     [tiles, nm, rl, k](benchmark::State& st) { rolling_law_step(st, tiles, nm, rl, k); })
             ->UseManualTime()
             ->Iterations(1)
             ->Unit(benchmark::kMicrosecond);

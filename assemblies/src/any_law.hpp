@@ -3,7 +3,7 @@
 //
 // Why: visiting every registry combination (normal × tangential × rolling × twisting × 2D/3D)
 // would compile a few hundred step loops. The solver compiles dedicated loops for the fast path
-// (declared once, below: FastNormalLaws × FastRollingLaws, no twisting) and routes every other
+// (declared in the registry, registry.hpp: FastNormalLaws × FastRollingLaws, no twisting) and routes every other
 // law of a kind through AnyLaw: one switch on the variant index per contact (a
 // branch that is the same for the whole run, so always predicted), no virtual call, no name
 // lookup, no allocation. The law's State lives in a zeroed byte block big enough for every

@@ -115,7 +115,7 @@ TimeStepInfo time_step_for_sample(const Model& model, const Sample& s, double pr
 // e ≈ σ̈_d τ_s T_i remains while the dilatancy rate changes (through the peak). The largest
 // compaction rate the servo can ask for is σ_0/(M τ_s) = 1/(κ τ_s): it must exceed the
 // dilatancy rate ψ γ̇, i.e. τ_s < t_k/(ψ I sqrt κ) (t_k = sqrt(m̄/k_n), κ = k_n/P). Measured on
-// dense 256-disk samples (luding_spring, κ = 1e3, narrow and wide PSD): with τ_s = 2 t_k the
+// dense 256-disk samples (Model 5, κ = 1e3, narrow and wide PSD): with τ_s = 2 t_k the
 // block means of σ_gg/σ_0 stay within 0.3–1.2 % (steady) and 0.4–2.1 % (through the peak) up
 // to I = 0.01, and leave the ±2 %/±5 % bands at I = 0.02 (peak 6.6 %) and 0.04; τ_s = 5 t_k
 // failed the steady band at I = 0.005 (3.7 %), τ_s = 10 t_k (the earlier, proportional-only

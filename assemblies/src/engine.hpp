@@ -46,8 +46,8 @@ struct Accum {
   double ext_power = 0;  // boundary power on the assembly, W
   // Σ F ⊗ d, N·m (measure steps only): [0..5] the symmetric part xx, yy, zz, xy, xz, yz;
   // [6..8] the antisymmetric part ½(F_x d_y − F_y d_x), ½(F_x d_z − F_z d_x), ½(F_y d_z − F_z d_y),
-  // non-zero when the contact laws put a net torque on the particles (M1, M2; contact_point_spring
-  // for unequal radii): then Σ F_x d_y = [3] + [6] and Σ F_y d_x = [3] − [6].
+  // non-zero when the contact laws put a net torque on the particles (M1, M2; the contact-point
+  // spring for unequal radii): then Σ F_x d_y = [3] + [6] and Σ F_y d_x = [3] − [6].
   double stress[9]{};
   // the elastic normal forces' part of the diagonal of Σ F ⊗ d: Σ F_n^el n_a d_a =
   // Σ F_n^el d_a²/|d|, N·m (measure steps only). An affine stretch of axis a changes every

@@ -663,6 +663,18 @@ def rollbench_available(exe: str | None) -> str | None:
     return None
 
 
+def rollbench_rolling_params(law: str, spec: CaseSpec) -> dict:
+    """The parameters of the rollbench law that stands for an engine's rolling law (the mapping
+    of the module docstring): LAMMPS `rolling sds` -> `luding_spring`, LIGGGHTS `epsd2` -> `epsd`."""
+    if law == "luding_spring":
+        return {"k_r": spec.k_t, "gamma_r": 0.0, "mu_r_s": spec.mu_r, "mu_r_d": spec.mu_r}
+    if law == "epsd":
+        return {"mu_r": spec.mu_r, "c": spec.epsd_c(), "eta_r": 0.0}
+    if law == "none":
+        return {}
+    raise ValueError(f"race.py has no engine mapping for the rollbench law '{law}'")
+
+
 def run_rollbench(exe: str, spec: CaseSpec, law: str, data: Path, threads: int, work: Path) -> dict:
     """The same case through rollbench_race (the solver's API). 2D: the unit-depth data file, so
     that the masses equal the other engines' (see unit_depth_data)."""
@@ -672,8 +684,9 @@ def run_rollbench(exe: str, spec: CaseSpec, law: str, data: Path, threads: int, 
     cmd = [exe, "--data", str(data), "--dim", str(spec.dim), "--law", law, "--threads", str(threads),
            "--steps", str(spec.steps), "--sample-every", str(spec.thermo), "--dt", repr(spec.dt),
            "--skin", repr(spec.skin), "--shear-rate", repr(spec.gdot), "--k-n", repr(spec.k_n), "--e", repr(spec.e),
-           "--k-t", repr(spec.k_t), "--mu", repr(spec.mu), "--mu-r", repr(spec.mu_r), "--k-r", repr(spec.k_t),
-           "--epsd-c", repr(spec.epsd_c())]
+           "--k-t", repr(spec.k_t), "--mu", repr(spec.mu)]
+    for name, value in rollbench_rolling_params(law, spec).items():
+        cmd += ["--rolling-param", f"{name}={value!r}"]
     env = dict(ENV, OMP_NUM_THREADS=str(threads))
     t0 = time.time()
     out = subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True)

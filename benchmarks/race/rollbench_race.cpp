@@ -4,15 +4,19 @@
 // physics (coordination number, normal and shear stress).
 //
 // Parameters are those of race.py's CaseSpec, passed explicitly (the script derives every
-// engine's input from one description). Stress: the solver's Love–Weber average over the cell,
+// engine's input from one description, and maps each engine's rolling law onto a rollbench law
+// and its parameters: --law, --rolling-param). Stress: the solver's Love–Weber average over the cell,
 // wall contacts included, compressive positive (assemblies.hpp CurveRow); in a steady state it
 // equals the wall traction the engines report. Units: SI.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,14 +26,18 @@ namespace asmb = rollbench::assemblies;
 
 int main(int argc, char** argv) {
   CLI::App app{"rollbench_race: the rollbench run of the race (one wall-driven shear case from a LAMMPS data file)"};
-  std::string data, law = "luding_spring";
+  std::string data, law = rollbench::RollingLaws::free_law();
+  std::vector<std::string> rolling_param_args;
   int dim = 3, threads = 1;
   long steps = 1000, sample_every = 50;
   double dt = 5e-6, skin = 0.2e-3, gdot = 5.0, pressure = 2500.0;
-  double k_n = 500, e = 0.7, k_t = 500.0 * 2 / 7, mu = 0.5, mu_r = 0.1, k_r = 500.0 * 2 / 7, epsd_c = 28.5714285714;
+  double k_n = 500, e = 0.7, k_t = 500.0 * 2 / 7, mu = 0.5;
   app.add_option("--data", data, "LAMMPS data file (atom_style sphere, Atoms + Velocities)")->required()->check(CLI::ExistingFile);
   app.add_option("--dim", dim, "2 or 3")->check(CLI::IsMember({2, 3}));
-  app.add_option("--law", law, "rolling law: none, luding_spring or epsd")->check(CLI::IsMember({"none", "luding_spring", "epsd"}));
+  app.add_option("--law", law, "rolling law (a registry name: " + rollbench::RollingLaws::names_joined() + ")")
+      ->check(CLI::IsMember(rollbench::RollingLaws::names()));
+  app.add_option("--rolling-param", rolling_param_args,
+                 "a parameter of the rolling law, NAME=VALUE (repeatable; the law's others keep their defaults)");
   app.add_option("--threads", threads, "OpenMP threads")->check(CLI::Range(1, 256));
   app.add_option("--steps", steps, "time steps")->check(CLI::Range(1L, 100000000L));
   app.add_option("--sample-every", sample_every, "steps between samples")->check(CLI::Range(1L, 100000000L));
@@ -41,11 +49,22 @@ int main(int argc, char** argv) {
   app.add_option("--e", e, "restitution coefficient");
   app.add_option("--k-t", k_t, "tangential stiffness, N/m")->check(CLI::PositiveNumber);
   app.add_option("--mu", mu, "sliding friction");
-  app.add_option("--mu-r", mu_r, "rolling friction");
-  app.add_option("--k-r", k_r, "luding_spring rolling stiffness, N/m")->check(CLI::PositiveNumber);
-  app.add_option("--epsd-c", epsd_c, "epsd stiffness prefactor c (k_r = c k_n mu_r^2 R*^2)")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
+    std::map<std::string, double> rolling_params;
+    for (const auto& a : rolling_param_args) {
+      const auto eq = a.find('=');
+      std::size_t used = 0;
+      double v = NAN;
+      if (eq != std::string::npos && eq > 0) try {
+          v = std::stod(a.substr(eq + 1), &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+      if (eq == std::string::npos || eq == 0 || used == 0 || used != a.size() - eq - 1)
+        throw std::invalid_argument("--rolling-param '" + a + "' is not NAME=NUMBER");
+      rolling_params[a.substr(0, eq)] = v;
+    }
     asmb::Sample sample = asmb::read_lammps_data(data, dim, asmb::Boundary::walls);
     // run_case starts on the imposed flow: it adds v_x = γ̇ (g − g_mid) to the sample's
     // velocities (run_impl.hpp). The race's data file holds the absolute velocities the engines
@@ -70,10 +89,7 @@ int main(int argc, char** argv) {
     cfg.model.normal_params = {{"k_n", k_n}, {"e", e}};
     cfg.model.tangential_params = {{"k_t", k_t}, {"gamma_t", 0.0}, {"mu_s", mu}, {"mu_d", mu}};
     cfg.model.rolling = law;
-    if (law == "luding_spring")
-      cfg.model.rolling_params = {{"k_r", k_r}, {"gamma_r", 0.0}, {"mu_r_s", mu_r}, {"mu_r_d", mu_r}};
-    else if (law == "epsd")
-      cfg.model.rolling_params = {{"mu_r", mu_r}, {"c", epsd_c}, {"eta_r", 0.0}};
+    cfg.model.rolling_params = rolling_params;  // validated by name and range when the model is built
     const asmb::CaseResult r = asmb::run_case(sample, cfg);
     nlohmann::json out;
     out["status"] = asmb::to_string(r.status);

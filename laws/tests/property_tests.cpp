@@ -255,7 +255,7 @@ TYPED_TEST(TorqueLaw, RigidBodyMotionOfThePair) {
     // expected verdict measured: the non-objective laws do brake a rigid rotation of unequal
     // (M1, M2: any) radii
     if constexpr (!objective_any_radii<L>()) {
-      const bool must_brake = std::is_same_v<L, SpinTorqueTotalForce> || std::is_same_v<L, SpinTorqueElasticForce> ||
+      const bool must_brake = L::expected.objective == Objectivity::never ||
                               (fam != Family::equal && norm(tangential_part(Omega, k.n)) > 1e-6 * norm(Omega));
       if (must_brake) {
         EXPECT_GT(norm(qi), 0.0) << "closed form predicts a torque";
@@ -301,8 +301,7 @@ TYPED_TEST(TorqueLaw, ObjectivityUnderSuperposedRotation) {
       EXPECT_LE(d, kRel) << "objective law changed under a superposed rigid rotation, family " << int(fam);
     } else {
       if (d > 1e-3) ++n_differ;
-      if (fam == Family::equal && !std::is_same_v<L, SpinTorqueTotalForce> &&
-          !std::is_same_v<L, SpinTorqueElasticForce>) {
+      if (fam == Family::equal && L::expected.objective == Objectivity::equal_radii) {
         EXPECT_LE(d, kRel) << "objective for equal radii";
       }
     }
@@ -515,8 +514,18 @@ TYPED_TEST(TorqueLaw, EnergyLedgerStepByStep) {
       EXPECT_LE(std::abs(ea), 0.05 * a.work_abs) << "ledger residual too large at Δt = 2e-5 s";
     }
     // the expected verdicts on the ledger
-    // contact_point_spring's torques a_i n × f, −a_j n × f are conjugate to its v_r^CP (header)
-    const bool nonconjugate = std::is_same_v<L, KuhnBagiSpring> && sliding;
+    // a law whose element a sliding displacement of the contact loads (its closed form's
+    // k_slip ≠ 0 at the ledger's 1:3 pair) is expected to leave a defect under sliding
+    bool nonconjugate = false;
+    if constexpr (RollingLawTraits<L>) {
+      PairPoint pp;
+      pp.R_i = 1e-3;
+      pp.R_j = 3e-3;
+      pp.delta = 1e-5;
+      pp.k_n = LinearSpringDashpot{}.p.k_n;
+      pp.F_n = pp.F_el = pp.F_lim = pp.k_n * pp.delta;
+      nonconjugate = sliding && law.loop_form(pp, PairMotion{}).k_slip != 0.0;
+    }
     if (nonconjugate) {
       EXPECT_GT(std::abs(a.defect), 1e-2 * a.work_abs) << "expected a measurable ledger defect";
       EXPECT_NEAR(b.defect / a.defect, 1.0, 0.05) << "the defect must not vanish with Δt";

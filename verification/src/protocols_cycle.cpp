@@ -307,18 +307,17 @@ void rate_dynamic(const LawCase& lc, const Probe& pr, const CurveWriter& cw, Rec
 }
 
 // ---------------------------------------------------------------------------------------------
-// Parameters of each normal law giving the reference static force m g at the reference overlap,
-// with its dashpot off (a missing entry runs with the registry defaults).
+// Every normal law set up for the reference contact (traits.hpp with_stiffness): the ball's weight
+// m g at the reference overlap δ0 against a wall, dashpot off (e = 1), the default plastic branch.
 std::map<std::string, double> normal_params(const std::string& name) {
   const Reference& r = ref();
-  if (name == "linear_spring_dashpot") return {{"k_n", r.k_n}, {"e", 1.0}};
-  if (name == "hertz_mindlin") {
-    // (4/3) E* sqrt(R δ0) δ0 = m g,  E* = E/(2(1 − ν²))
-    const double Es = 3 * r.F_n() / (4 * std::sqrt(r.R * r.delta0()) * r.delta0());
-    return {{"E", 2 * Es * (1 - 0.09)}, {"nu", 0.3}, {"e", 1.0}};
-  }
-  if (name == "luding_adhesive") return {{"k_1", r.k_n}, {"k_p", 5 * r.k_n}, {"k_c", 0.0}, {"gamma_n", 0.0}};
-  return {};
+  NormalTarget t;
+  t.k_n = r.k_n;
+  t.delta = r.delta0();
+  t.R_eff = r.R;
+  t.m_eff = r.mass();
+  t.restitution = 1.0;
+  return NormalLaws::params_for_stiffness(name, t);
 }
 
 void normal_cycling(const LawCase& lc, const Probe& pr, Recorder& rec) {

@@ -1,12 +1,12 @@
 // rollbench — sphere–sphere variants of the battery's wall protocols (docs/battery.md §A4, A5,
 // B incline and chatter, C), for equal radii and radii 1:3.
 //
-// Why: on a wall R* = a_i, a_j ω_j = 0, and M1, M2, M3 and `constant_directional_torque` are one
-// law, as are `contact_point_spring` and `luding_spring`; a wall cannot see what these laws do
+// Why: on a wall R* = a_i, a_j ω_j = 0, and M1, M2, M3 and Ai et al.'s constant directional
+// torque are one law, as are the contact-point spring and M5; a wall cannot see what these laws do
 // differently. On a pair of spheres (docs/laws.md §1, §3, §4):
 //   - M1 brakes each body's own spin with its own radius (μ_r R_i |F_n| on i, μ_r R_j |F_n| on j);
 //   - M2, M3 take a friction length μ'_r that does not scale with R*;
-//   - `contact_point_spring` is driven by v_r^CP = (a_i ω_i − a_j ω_j) × n, which is 2 v_r^L for
+//   - the contact-point spring (docs/laws.md §4.6) is driven by v_r^CP = (a_i ω_i − a_j ω_j) × n, which is 2 v_r^L for
 //     equal radii and depends on how the relative rotation is split for unequal ones;
 //   - M4 (Kuhn–Bagi) differs from M5 (Luding) when a contact of unequal radii slides.
 // Protocols (every one for equal spheres R, R and for 1:3, R and 3R, i the smaller):

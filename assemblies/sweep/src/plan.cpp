@@ -108,6 +108,13 @@ const std::vector<ra::FieldSpec<DtProbe>>& DtProbe::fields() {
   return f;
 }
 
+namespace {
+const std::string& normal_law_doc() {
+  static const std::string doc = "normal law: " + NormalLaws::names_joined();
+  return doc;
+}
+}  // namespace
+
 const std::vector<ra::FieldSpec<Preset>>& Preset::fields() {
   using P = Preset;
   using ra::field;
@@ -154,9 +161,9 @@ const std::vector<ra::FieldSpec<Preset>>& Preset::fields() {
                            "an array of {inertial_number, dt_fraction, models}"},
                           "extra cases at another time step (DtProbe)"),
       field("hold_time_tc", &P::hold_time, "t_c", 0, 1e7, "hold phase after the shear, in contact times (0: none)"),
-      ra::text_field("normal_law", &P::normal_law, "linear_spring_dashpot | luding_adhesive"),
-      field("plastic_ratio", &P::plastic_ratio, "-", 1, kInf, "luding_adhesive: k_p/k_1"),
-      field("plastic_depth", &P::plastic_depth, "-", 0, kInf, "luding_adhesive: phi_f", true),
+      ra::text_field("normal_law", &P::normal_law, normal_law_doc()),
+      field("plastic_ratio", &P::plastic_ratio, "-", 1, kInf, "elasto-plastic normal laws: unloading/loading stiffness"),
+      field("plastic_depth", &P::plastic_depth, "-", 0, kInf, "elasto-plastic normal laws: plastic flow depth", true),
       required(field("strain_max", &P::strain_max, "-", 0, kInf, "total shear strain of each case", true)),
       required(field("steady_from", &P::steady_from, "-", 0, kInf, "steady-state averages over [steady_from, strain_max]", true)),
       required(field("n_blocks", &P::n_blocks, "-", 2, 1e6, "blocks of the steady-state average")),
@@ -245,9 +252,9 @@ void Preset::check(std::string_view what) const {
     if (d.models.empty()) throw std::invalid_argument(f + " has no models");
     for (const auto& m : d.models) check_model(m);
   }
-  if (p.normal_law != "linear_spring_dashpot" && p.normal_law != "luding_adhesive")
-    throw std::invalid_argument(w + ": 'normal_law' = '" + p.normal_law +
-                                "' is not allowed; allowed linear_spring_dashpot, luding_adhesive");
+  if (!NormalLaws::contains(p.normal_law))
+    throw std::invalid_argument(w + ": 'normal_law' = '" + p.normal_law + "' is not allowed; allowed " +
+                                NormalLaws::names_joined());
   if (p.states.empty()) throw std::invalid_argument(w + ": no initial states");
   for (const auto& s : p.states) ra::validate_fields(s, w + " state " + s.name);
   if (p.psds.empty()) throw std::invalid_argument(w + ": no size distributions");

@@ -10,40 +10,40 @@
 
 namespace rollbench::sweep {
 
-namespace {
-
 namespace as = rollbench::assemblies;
 
-// The contact model of a case. Normal law: the linear spring–dashpot with restitution e, or
-// Luding's elasto-plastic law (seed 000's), k_1 = κ P, k_p = plastic_ratio k_1, φ_f =
-// plastic_depth, no adhesion, and a constant dashpot γ_n = −2 ln e sqrt(m̄_eff k_1)/sqrt(π² +
-// ln² e), the linear oscillator's at the loading stiffness for a pair of mean particles
-// (m̄_eff = ½ ρ π R̄², unit depth in 2D).
+// The contact model of a case. Normal law: the preset's, set up by its trait (traits.hpp
+// with_stiffness) for two particles of the mean radius: secant stiffness k_n = κ P at the overlap
+// δ = d̄/κ (where the linear law carries the mean contact force P d̄), restitution e for the
+// pair's m̄_eff = ½ m̄ (unit depth in 2D), the preset's plastic ratio and depth (elasto-plastic
+// laws). The tangential law is the kind's default.
 as::ModelSpec model_spec(const Preset& p, const std::string& rolling, double mean_radius, double friction) {
   as::ModelSpec m;
   // 2D: the contact force scale is P d̄ (P in N/m per unit depth), so δ/d̄ ~ P/k_n: k_n = κ P
   const double k_n = p.stiffness_level * p.pressure;
-  if (p.normal_law == "luding_adhesive") {
-    // m̄ is particle_mass_inertia()'s mass (util/particle.hpp) with its factors in another order,
-    // kept so that γ_n, and with it every committed curve (results/seed000), stays the same double
-    const double m_mean = p.dimension == 2 ? p.density * kPi * mean_radius * mean_radius
-                                           : p.density * 4.0 / 3.0 * kPi * mean_radius * mean_radius * mean_radius;
-    const double le = std::log(p.restitution);
-    const double gamma_n = p.restitution < 1 ? -2.0 * le * std::sqrt(0.5 * m_mean * k_n) / std::sqrt(kPi * kPi + le * le) : 0.0;
-    m.normal = "luding_adhesive";
-    m.normal_params = {{"k_1", k_n}, {"k_p", p.plastic_ratio * k_n}, {"k_c", 0.0}, {"phi_f", p.plastic_depth},
-                       {"gamma_n", gamma_n}};
-  } else {
-    m.normal = "linear_spring_dashpot";
-    m.normal_params = {{"k_n", k_n}, {"e", p.restitution}};
-  }
-  m.tangential = "spring_dashpot_slider";
+  // m̄ is particle_mass_inertia()'s mass (util/particle.hpp) with its factors in another order,
+  // kept so that γ_n, and with it every committed curve (results/seed000), stays the same double
+  const double m_mean = p.dimension == 2 ? p.density * kPi * mean_radius * mean_radius
+                                         : p.density * 4.0 / 3.0 * kPi * mean_radius * mean_radius * mean_radius;
+  NormalTarget t;
+  t.k_n = k_n;
+  t.delta = 2.0 * mean_radius / p.stiffness_level;
+  t.R_eff = 0.5 * mean_radius;
+  t.m_eff = 0.5 * m_mean;
+  t.restitution = p.restitution;
+  t.plastic_ratio = p.plastic_ratio;
+  t.plastic_depth = p.plastic_depth;
+  m.normal = p.normal_law;
+  m.normal_params = NormalLaws::params_for_stiffness(p.normal_law, t);
+  m.tangential = TangentialLaws::default_name();
   m.tangential_params = {{"k_t", p.kt_over_kn * k_n}, {"mu_s", friction}, {"mu_d", friction}};
   m.rolling = parse_model(rolling).law;
   m.rolling_params = rolling_params(p, rolling, k_n, mean_radius);
   m.twisting = TwistingLaws::free_law();
   return m;
 }
+
+namespace {
 
 class SolverBackend final : public CaseBackend {
  public:

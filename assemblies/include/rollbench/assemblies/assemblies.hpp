@@ -59,11 +59,13 @@ Control control_from_string(const std::string& s);    // "stress_servo" | "const
 
 // A run's laws by name and parameters (what JSON files and the sweep layer hold); make() builds
 // the ModelChoice through the registry (unknown law or parameter: ParameterError naming it).
+// Defaults: each kind's default law (the first of its registry variant), no rolling or twisting
+// resistance.
 struct ModelSpec {
-  std::string normal = "linear_spring_dashpot";
-  std::string tangential = "spring_dashpot_slider";
-  std::string rolling = "none";
-  std::string twisting = "none";
+  std::string normal = NormalLaws::default_name();
+  std::string tangential = TangentialLaws::default_name();
+  std::string rolling = RollingLaws::free_law();
+  std::string twisting = TwistingLaws::free_law();
   std::map<std::string, double> normal_params, tangential_params, rolling_params, twisting_params;
   ModelChoice make() const;
 };
@@ -239,9 +241,9 @@ struct CaseObserver {
 };
 
 // Whether a model runs on the solver's fast path: a contact loop compiled for exactly its laws,
-// vectorised (8 contacts per AVX-512 instruction). The set is declared once, in
-// src/any_law.hpp (FastNormalLaws × FastRollingLaws, tangential spring_dashpot_slider, twisting
-// none); every other combination runs its other laws through a per-contact switch (AnyLaw),
+// vectorised (8 contacts per AVX-512 instruction). The set is declared once, in the registry
+// (registry.hpp: FastNormalLaws × FastTangentialLaws × FastRollingLaws × FastTwistingLaws);
+// every other combination runs its other laws through a per-contact switch (AnyLaw),
 // scalar. CaseResult::fast_path reports the same for a run.
 bool on_fast_path(const ModelSpec& model);
 

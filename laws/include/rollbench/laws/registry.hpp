@@ -2,7 +2,11 @@
 //
 // Adding a law: write its header (with the traits of traits.hpp, for a rolling or twisting
 // law), add its type to the variant of its kind below (and to the fast-path lists if the solver
-// should compile a vectorised loop for it). Run-time selection by name, `rollbench laws` (and
+// should compile a vectorised loop for it). A code that reuses these headers can add laws of its
+// own without editing this file: compile with ROLLBENCH_EXTRA_LAWS_HEADER="its_laws.hpp", a
+// header that includes its law headers and defines ROLLBENCH_EXTRA_ROLLING_LAWS (and/or
+// _TWISTING_, _NORMAL_) as a comma-led list of types, e.g. `#define ROLLBENCH_EXTRA_ROLLING_LAWS
+// , MyLaw` (the one-place test, tests/one_place/, does exactly that). Run-time selection by name, `rollbench laws` (and
 // the README's law table it generates), the typed property tests, the verification battery,
 // the sweep's strength matching, the solver's time step and the benchmarks all iterate these
 // variants and read the laws' traits; nothing else lists laws. A variant is visited once at the
@@ -37,30 +41,49 @@
 #include "rollbench/laws/twisting/marshall_twist.hpp"
 #include "rollbench/laws/twisting/none.hpp"
 
+#ifdef ROLLBENCH_EXTRA_LAWS_HEADER
+#include ROLLBENCH_EXTRA_LAWS_HEADER
+#endif
+#ifndef ROLLBENCH_EXTRA_NORMAL_LAWS
+#define ROLLBENCH_EXTRA_NORMAL_LAWS
+#endif
+#ifndef ROLLBENCH_EXTRA_ROLLING_LAWS
+#define ROLLBENCH_EXTRA_ROLLING_LAWS
+#endif
+#ifndef ROLLBENCH_EXTRA_TWISTING_LAWS
+#define ROLLBENCH_EXTRA_TWISTING_LAWS
+#endif
+
 namespace rollbench {
 
-using NormalLaw = std::variant<LinearSpringDashpot, HertzMindlin, LudingAdhesive>;
+// The first alternative of each kind is its default (ModelSpec, the sweep's preset).
+using NormalLaw = std::variant<LinearSpringDashpot, HertzMindlin, LudingAdhesive ROLLBENCH_EXTRA_NORMAL_LAWS>;
 using TangentialLaw = std::variant<TangentialSpringDashpotSlider>;
 // Models 1–5 of seed 000 first (M1, M2, M3, M4, M5), then the other readings and laws.
 using RollingLaw =
     std::variant<NoRolling, SpinTorqueTotalForce, SpinTorqueElasticForce, RelativeConstantTorque, KuhnBagiSpring,
                  LudingSpring, ContactPointSpring, ConstantDirectionalTorque, ViscousTorque, CappedViscousTorque, Epsd,
-                 IwashitaOda>;
-using TwistingLaw = std::variant<NoTwisting, LudingTorsion, MarshallTwist, ConstantTwistTorque>;
+                 IwashitaOda ROLLBENCH_EXTRA_ROLLING_LAWS>;
+using TwistingLaw = std::variant<NoTwisting, LudingTorsion, MarshallTwist, ConstantTwistTorque ROLLBENCH_EXTRA_TWISTING_LAWS>;
 
-// Every rolling and twisting law states its traits (traits.hpp): a law without them does not
-// compile here.
+// Every law states its traits (traits.hpp): a law without them does not compile here.
 template <class Variant>
-inline constexpr bool all_have_traits = false;
+inline constexpr bool all_normal_traits = false;
 template <class... L>
-inline constexpr bool all_have_traits<std::variant<L...>> = (TorqueLawTraits<L> && ...);
+inline constexpr bool all_normal_traits<std::variant<L...>> = (NormalLawTraits<L> && ...);
+template <class Variant>
+inline constexpr bool all_rolling_traits = false;
 template <class... L>
-constexpr bool all_rolling_traits(std::variant<L...>*) {
-  return (RollingLawTraits<L> && ...);
-}
-static_assert(all_rolling_traits(static_cast<RollingLaw*>(nullptr)),
+inline constexpr bool all_rolling_traits<std::variant<L...>> = (RollingLawTraits<L> && ...);
+template <class Variant>
+inline constexpr bool all_torque_traits = false;
+template <class... L>
+inline constexpr bool all_torque_traits<std::variant<L...>> = (TorqueLawTraits<L> && ...);
+static_assert(all_normal_traits<NormalLaw>, "a normal law lacks the trait of traits.hpp (with_stiffness)");
+static_assert(all_rolling_traits<RollingLaw>,
               "a rolling law lacks a trait of traits.hpp (label, expected, with_strength, angular_stiffness, loop_form)");
-static_assert(all_have_traits<TwistingLaw>, "a twisting law lacks a trait of traits.hpp (label, expected, with_strength, angular_stiffness)");
+static_assert(all_torque_traits<TwistingLaw>,
+              "a twisting law lacks a trait of traits.hpp (label, expected, with_strength, angular_stiffness)");
 
 // A list of law types (no values), for the solver's path sets below.
 template <class... L>
@@ -76,6 +99,11 @@ struct LawList {};
 // of compile time in 2D, 5.7 s in 3D). These are the laws of the shear-rate comparison, its
 // reference `none`, and Luding's normal law of seed 000. The run's result says which path it
 // took (`fast_path`).
+//
+// ROLLBENCH_MINIMAL_FAST_PATH (a compile definition for builds that must compile fast: the
+// sanitizer build, the one-place test) keeps one fast loop, the reference laws', and sends every
+// other law through the per-contact switch: the same numbers, more slowly.
+#ifndef ROLLBENCH_MINIMAL_FAST_PATH
 using FastNormalLaws = LawList<LinearSpringDashpot, LudingAdhesive>;
 using FastTangentialLaws = LawList<TangentialSpringDashpotSlider>;
 using FastRollingLaws = LawList<NoRolling, SpinTorqueTotalForce, SpinTorqueElasticForce, RelativeConstantTorque,
@@ -86,6 +114,20 @@ using FastTwistingLaws = LawList<NoTwisting>;
 // two spring laws most used with Hertz–Mindlin.
 using DedicatedNormalLaws = LawList<LinearSpringDashpot>;
 using DedicatedRollingLaws = LawList<NoRolling, LudingSpring, Epsd>;
+#else
+using FastNormalLaws = LawList<LinearSpringDashpot>;
+using FastTangentialLaws = LawList<TangentialSpringDashpotSlider>;
+using FastRollingLaws = LawList<NoRolling>;
+using FastTwistingLaws = LawList<NoTwisting>;
+using DedicatedNormalLaws = LawList<LinearSpringDashpot>;
+using DedicatedRollingLaws = LawList<NoRolling>;
+#endif
+
+// The registry names of a list's laws, in its order.
+template <class... L>
+std::vector<std::string> law_names(LawList<L...>) {
+  return {std::string(L::info.name)...};
+}
 
 template <class Law, class List>
 inline constexpr bool law_in_list = false;
@@ -106,6 +148,37 @@ struct LawTraitsView {
   LimitForce limit_force;
   bool fast_path;
 };
+template <TorqueLawTraits Law>
+constexpr LawTraitsView traits_view_of() {
+  return {Law::info.name, Law::label, Law::expected, Law::limit_force, on_fast_list<Law>};
+}
+
+// The law of a variant with seed 000's label `label` ("M1".."M5"), at compile time: the index,
+// or the variant's size when no law has it (LawWithLabel then does not compile).
+template <class... L>
+constexpr std::size_t index_with_label(std::variant<L...>*, std::string_view label) {
+  constexpr std::size_t n = sizeof...(L);
+  const std::string_view labels[n] = {L::label...};
+  for (std::size_t i = 0; i < n; ++i)
+    if (!label.empty() && labels[i] == label) return i;
+  return n;
+}
+template <class Variant, std::size_t I>
+struct LawAt {
+  static_assert(I < std::variant_size_v<Variant>, "no law of this kind has that label");
+  using type = std::variant_alternative_t<I, Variant>;
+};
+// A label as a template argument: LawWithLabel<RollingLaw, "M5">.
+template <std::size_t N>
+struct LabelText {
+  char text[N]{};
+  constexpr LabelText(const char (&s)[N]) {  // NOLINT: implicit from a string literal by design
+    for (std::size_t i = 0; i < N; ++i) text[i] = s[i];
+  }
+  constexpr std::string_view view() const { return {text, N - 1}; }
+};
+template <class Variant, LabelText label>
+using LawWithLabel = typename LawAt<Variant, index_with_label(static_cast<Variant*>(nullptr), label.view())>::type;
 
 // One parameter as `rollbench laws` shows it.
 struct ParamDescription {
@@ -142,6 +215,9 @@ struct Catalogue<std::variant<Laws...>> {
 
   static bool contains(std::string_view name) { return ((Laws::info.name == name) || ...); }
 
+  // The kind's default law, the first alternative of its variant.
+  static std::string default_name() { return std::string(std::variant_alternative_t<0, Variant>::info.name); }
+
   // Build the law `name` with parameters set by name over its defaults, validated.
   // Unknown law: ParameterError listing the valid names.
   static Variant make(std::string_view name, const std::map<std::string, double>& params = {}) {
@@ -176,10 +252,23 @@ struct Catalogue<std::variant<Laws...>> {
     return out;
   }
 
+  // The parameters of the normal law `name` set up for the target t (its trait with_stiffness,
+  // traits.hpp), by name. Unknown law: ParameterError listing the valid names.
+  static std::map<std::string, double> params_for_stiffness(std::string_view name, const NormalTarget& t)
+    requires(NormalLawTraits<Laws> && ...)
+  {
+    std::map<std::string, double> out;
+    const bool found = ((Laws::info.name == name ? (out = params_to_map(Laws::with_stiffness(t)), true) : false) || ...);
+    if (!found)
+      throw ParameterError("unknown " + std::string(kind_name()) + " law '" + std::string(name) +
+                           "'; valid: " + names_joined());
+    return out;
+  }
+
   static std::vector<LawTraitsView> traits()
     requires(TorqueLawTraits<Laws> && ...)
   {
-    return {LawTraitsView{Laws::info.name, Laws::label, Laws::expected, Laws::limit_force, on_fast_list<Laws>}...};
+    return {traits_view_of<Laws>()...};
   }
   // The traits of the law `name`. Unknown law: ParameterError listing the valid names.
   static LawTraitsView traits_of(std::string_view name)
@@ -206,12 +295,14 @@ struct Catalogue<std::variant<Laws...>> {
     return "";
   }
 
-  // seed 000's label ("M1".."M5") of the law `name`, "" for the others and for unknown names
+  // seed 000's label ("M1".."M5") of the law `name`, "" for the others, for unknown names and
+  // for the kinds without labels (normal, tangential)
   static std::string label_of(std::string_view name) {
-    std::string out;
-    if constexpr ((requires { Laws::label; } && ...))
-      (void)((Laws::info.name == name ? (out = std::string(Laws::label), true) : false) || ...);
-    return out;
+    if constexpr ((TorqueLawTraits<Laws> && ...)) {
+      for (const auto& t : traits())
+        if (t.name == name) return std::string(t.label);
+    }
+    return "";
   }
 
   static LawInfo info_of(const Variant& v) {

@@ -13,6 +13,8 @@
 // pair, from its equations (the closed form the battery's sphere–sphere protocols compare with):
 //   LoopForm loop_form(const PairPoint&, const PairMotion&) const;
 // so that adding a law is its header and one registry entry: nothing outside them names it.
+// Every normal law (`NormalLawTraits`) sets itself up for a reference contact:
+//   static Params with_stiffness(const NormalTarget&);      // parameters for a given stiffness
 //
 // Units: SI (m, kg, s, N, rad).
 #pragma once
@@ -155,6 +157,30 @@ struct LoopForm {
     }
     return NAN;
   }
+};
+
+// The contact a normal law is set up for (the battery: a ball resting on a wall at the reference
+// overlap; the sweep: two particles of the mean radius at the mean contact force). A law sets its
+// parameters so that its elastic force at the overlap `delta` is k_n·delta (k_n is the secant
+// stiffness there: the loading branch of an elasto-plastic law, (4/3) E* sqrt(R δ) for Hertz),
+// and its dashpot gives the normal restitution `restitution` to a pair of effective mass m_eff
+// (1: no dashpot). An elasto-plastic law takes its plastic stiffness and depth from the last two
+// fields; an elastic law has no plastic branch and ignores them.
+struct NormalTarget {
+  double k_n = 0;            // secant stiffness at the reference overlap, N/m (2D: N/m per m of depth)
+  double delta = 0;          // reference overlap, m
+  double R_eff = 0;          // effective radius of curvature R_i R_j/(R_i + R_j) (wall: R_i), m
+  double m_eff = 0;          // effective mass m_i m_j/(m_i + m_j) (wall: m_i), kg
+  double restitution = 1;    // coefficient of normal restitution, − (1: dashpot off)
+  double plastic_ratio = 5;  // unloading/loading stiffness at full plasticity, − (Luding 2008: up to 5)
+  double plastic_depth = 0.05;  // plastic flow depth relative to 2 R_eff, −
+};
+
+// Every normal law of the registry states how it is set up for a target (a compile error when
+// it is missing).
+template <class Law>
+concept NormalLawTraits = requires(const NormalTarget& t) {
+  { Law::with_stiffness(t) } -> std::same_as<typename Law::Params>;
 };
 
 // The traits above, required of every rolling and twisting law of the registry.

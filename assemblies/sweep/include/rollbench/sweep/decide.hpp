@@ -7,7 +7,7 @@
 //   Δ_{m,p}   = μ_{m,p,fast} − μ_{m,p,slow}                     (the model's rate effect)
 //   DiD_{m,p} = Δ_{m,p} − Δ_{ref,p}                             (beyond the reference law's)
 // with the reference `none` (free rolling: inertia and whatever the sliding law gives) and
-// `luding_spring` (M5). Packings are the independent replicates: DiD_m is the mean over the
+// Model 5 (the law labelled M5). Packings are the independent replicates: DiD_m is the mean over the
 // packings where all four cases are usable and their servo in band (report.hpp), its standard
 // error SE = s/sqrt(n) from the scatter over packings (s the sample standard deviation). The same
 // for the volumetric strain ε_v (window mean) and for the slope dμ/d ln I (least-squares line

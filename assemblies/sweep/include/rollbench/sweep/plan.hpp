@@ -8,12 +8,10 @@
 // number is I = γ̇ d̄ sqrt(ρ/P) with d̄ the number-mean diameter and P the target pressure.
 //
 // Rolling friction is set once, as the dimensionless coefficient μ_r of the spring laws
-// (maximum torque μ_r R* F_n), and converted so that every model has the same maximum rolling
-// torque at an equal-radius contact of the mean radius R̄ (R* = R̄/2):
-//   M1 (lever R_i):          μ_r1 = μ_r/2
-//   M2, M3 (length μ'_r):    μ'_r = μ_r R̄/2
-//   M4, M5, contact_point_spring, epsd (lever R*): μ_r
-// so that the comparison isolates the form of the law from its strength.
+// (maximum torque μ_r R* F_n), and each law's trait with_strength (traits.hpp) sets its own
+// parameters so that every model has the same maximum rolling torque at an equal-radius contact
+// of the mean radius R̄ (R* = R̄/2): e.g. a lever R_i law takes μ_r/2, a friction length μ_r R̄/2,
+// a lever R* law μ_r itself. The comparison isolates the form of the law from its strength.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +19,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "rollbench/laws/registry.hpp"
 
 namespace rollbench::assemblies {
 template <class T>
@@ -88,9 +88,9 @@ struct Preset {
   std::vector<DtProbe> dt_probes;        // see DtProbe
   double hold_time = 0;        // > 0: after strain_max the shear stops and the servo holds for this
                                // many contact times t_c (cases at the fastest rate and the probes)
-  std::string normal_law = "linear_spring_dashpot";  // or "luding_adhesive" (seed 000's, Luding 2008)
-  double plastic_ratio = 5.0;  // luding_adhesive: k_p/k_1 (Luding 2008 uses k_2 up to 5 k_1)
-  double plastic_depth = 0.05; // luding_adhesive: φ_f
+  std::string normal_law = NormalLaws::default_name();  // any normal law of the registry
+  double plastic_ratio = 5.0;  // elasto-plastic normal laws: k_p/k_1 (Luding 2008 uses k_2 up to 5 k_1)
+  double plastic_depth = 0.05; // elasto-plastic normal laws: φ_f
   double strain_max = 0;       // total shear strain of each case
   double steady_from = 0;      // γ_ss: steady-state averages over [γ_ss, strain_max]
   int n_blocks = 0;            // blocks of the steady-state average
@@ -123,8 +123,8 @@ std::vector<std::string> preset_names();
 // source in error messages. Unknown keys are errors.
 Preset preset_from_json(const std::string& text, const std::string& where);
 
-// Registry name and switch of a model entry ("relative_constant_torque+elastic_force" →
-// {"relative_constant_torque", true}).
+// Registry name and switch of a model entry ("NAME+elastic_force" → {"NAME", true}: the law
+// NAME with its switch use_elastic_force on).
 struct ModelEntry {
   std::string law;
   bool elastic_force = false;

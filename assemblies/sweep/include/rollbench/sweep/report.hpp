@@ -100,7 +100,7 @@ struct ModelRow {
   double peak_stress_ratio = 0, steady_stress_ratio = 0, steady_stress_ratio_err = 0;  // headline case
   double steady_volumetric_strain = 0, max_dilatancy_rate = 0;
   double us_per_step = 0, ns_per_particle_step = 0;
-  double ns_ratio_to_m5 = 0;  // ns_per_particle_step ÷ luding_spring's (M5), the same cases of the same run
+  double ns_ratio_to_m5 = 0;  // ns_per_particle_step ÷ Model 5's, the same cases of the same run
   std::string fast_path;      // "yes" (every finished case on the fast path), "no", "mixed", "n/a" (not stated)
 };
 

@@ -53,6 +53,15 @@ struct HertzMindlin {
     }
   };
   struct State {};
+  // traits.hpp: the secant stiffness (4/3) E* sqrt(R δ) = k_n at the target's overlap and radius,
+  // E* = E/(2(1 − ν²)) with ν kept at its default; e is the target's restitution
+  static Params with_stiffness(const NormalTarget& t) {
+    Params q;
+    const double Es = 3.0 * t.k_n / (4.0 * std::sqrt(t.R_eff * t.delta));
+    q.E = 2.0 * Es * (1.0 - q.nu * q.nu);
+    q.e = t.restitution;
+    return q;
+  }
 
   Params p;
   HertzMindlin() = default;

@@ -34,6 +34,9 @@ struct LinearSpringDashpot {
     }
   };
   struct State {};
+  // traits.hpp: k_n is the target's stiffness; the dashpot gives the restitution itself (γ_n from
+  // e and each pair's m_eff, below), so m_eff, δ and R are not needed
+  static Params with_stiffness(const NormalTarget& t) { return Params{t.k_n, t.restitution}; }
 
   Params p;
   LinearSpringDashpot() = default;

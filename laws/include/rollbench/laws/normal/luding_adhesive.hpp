@@ -30,6 +30,7 @@
 #include <cmath>
 
 #include "rollbench/laws/law.hpp"
+#include "rollbench/util/constants.hpp"
 
 namespace rollbench {
 
@@ -64,6 +65,14 @@ struct LudingAdhesive {
   struct State {
     double delta_max = 0;  // largest overlap reached, m
   };
+  // traits.hpp: loading stiffness k_1 = k_n, k_p = plastic_ratio k_1, φ_f = plastic_depth, no
+  // adhesion, and the constant dashpot of the linear oscillator at the loading stiffness for the
+  // target's m_eff, γ_n = −2 ln e sqrt(m_eff k_1)/sqrt(π² + ln² e) (0 for e = 1)
+  static Params with_stiffness(const NormalTarget& t) {
+    const double le = std::log(t.restitution);
+    const double gamma_n = t.restitution < 1 ? -2.0 * le * std::sqrt(t.m_eff * t.k_n) / std::sqrt(kPi * kPi + le * le) : 0.0;
+    return Params{t.k_n, t.plastic_ratio * t.k_n, 0.0, t.plastic_depth, gamma_n};
+  }
   // A scalar of the overlap history: the same for either order of the bodies.
   static State swapped(const State& s) { return s; }
 
