@@ -13,4 +13,10 @@ if(BUILD_TESTING)
     COMMAND ${CMAKE_COMMAND} -DROLLBENCH=$<TARGET_FILE:rollbench> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_run_work
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_run.cmake)
   set_tests_properties(cli_run_vocabulary PROPERTIES LABELS "assemblies;cli" TIMEOUT 300)
+  # bad inputs to every command, one table row each (exit code, message naming field/file/value,
+  # no finished-looking output), writes that fail by construction (RLIMIT_FSIZE), a folder in
+  # use, a truncated result.json and a failed case under `sweep --resume` (app/tests/robustness.sh)
+  add_test(NAME cli_robustness
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/robustness.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/robustness_work)
+  set_tests_properties(cli_robustness PROPERTIES LABELS "robustness;cli" TIMEOUT 600)
 endif()

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "rollbench/assemblies/assemblies.hpp"
@@ -27,10 +29,30 @@ struct RunOptions {
   int dim = 3, threads = 0;
 };
 
+// A small section of the case file (sample, lammps_data, output): an object whose keys are the
+// listed ones, each a string, or for "dim" the whole number 2 or 3; else an InputError naming
+// the section, the key, the value and what is allowed.
+void check_section(const json& j, const std::string& name, const std::vector<std::string>& keys) {
+  std::string list;
+  for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
+  if (!j.is_object()) throw ra::InputError("case file: '" + name + "' = " + j.dump() + " is not allowed; allowed an object with keys " + list);
+  for (const auto& [k, v] : j.items()) {
+    if (std::find(keys.begin(), keys.end(), k) == keys.end())
+      throw ra::InputError("case file: " + name + ": unknown key '" + k + "'; valid: " + list);
+    if (k == "dim") {
+      if (!v.is_number_integer() || (v.get<long long>() != 2 && v.get<long long>() != 3))
+        throw ra::InputError("case file: " + name + ": 'dim' = " + v.dump() + " is not allowed; allowed 2 or 3");
+    } else if (!v.is_string()) {
+      throw ra::InputError("case file: " + name + ": '" + k + "' = " + v.dump() + " is not allowed; allowed a string (a path or a name)");
+    }
+  }
+}
+
 ra::Sample obtain_sample(const json& j, const RunOptions& o) {
   if (!o.read_lammps.empty()) return ra::read_lammps_data(o.read_lammps, o.dim, ra::boundary_from_string(o.boundary));
   if (j.contains("lammps_data")) {
     const auto& l = j.at("lammps_data");
+    if (!l.contains("file")) throw ra::InputError("case file: lammps_data: 'file' is missing; allowed the path of a LAMMPS data file");
     return ra::read_lammps_data(l.at("file").get<std::string>(), l.value("dim", 3),
                                 ra::boundary_from_string(l.value("boundary", std::string("lees_edwards"))));
   }
@@ -65,9 +87,7 @@ void write_units(const std::string& path) {
     std::replace(meaning.begin(), meaning.end(), ',', ';');
     t += r[0] + "," + r[1] + "," + meaning + "\n";
   }
-  const std::string tmp = path + ".tmp";
-  std::ofstream(tmp) << t;
-  std::filesystem::rename(tmp, path);
+  write_file_atomic(path, t);
 }
 
 void run(const RunOptions& o) {
@@ -77,11 +97,19 @@ void run(const RunOptions& o) {
   if (!o.case_file.empty()) {
     std::ifstream in(o.case_file);
     if (!in) throw ra::InputError("case file '" + o.case_file + "' cannot be opened");
-    j = json::parse(in);
+    try {
+      j = json::parse(in);
+    } catch (const json::exception& e) {
+      throw ra::InputError("case file '" + o.case_file + "' is not valid JSON (" + e.what() + ")");
+    }
+    if (!j.is_object()) throw ra::InputError("case file '" + o.case_file + "' is not a JSON object; allowed {\"case\": ..., ...}");
   }
   for (const auto& [k, v] : j.items())
     if (k != "sample" && k != "prepare" && k != "lammps_data" && k != "case" && k != "output")
       throw ra::InputError("case file: unknown key '" + k + "'; valid: sample, prepare, lammps_data, case, output");
+  if (j.contains("sample")) check_section(j.at("sample"), "sample", {"file"});
+  if (j.contains("lammps_data")) check_section(j.at("lammps_data"), "lammps_data", {"file", "dim", "boundary"});
+  if (j.contains("output")) check_section(j.at("output"), "output", {"curve_csv", "result_json"});
   // the case is read (and validated) before any work
   std::optional<ra::CaseConfig> cfg;
   if (j.contains("case")) cfg = ra::case_config_from_json(j.at("case"));
@@ -142,11 +170,12 @@ void add_run_command(CLI::App& app) {
   auto opts = std::make_shared<RunOptions>();
   auto* cmd = app.add_subcommand("run", "run one assembly case (JSON schema: assemblies/README.md)");
   cmd->add_option("--case", opts->case_file, "case file (JSON)");
-  cmd->add_option("--threads", opts->threads, "OpenMP threads (overrides the file)");
+  cmd->add_option("--threads", opts->threads, "OpenMP threads (overrides the file)")->check(CLI::Range(1, 4096));
   cmd->add_option("--write-lammps-data", opts->write_lammps, "write the sample as a LAMMPS data file (atom_style sphere)");
   cmd->add_option("--read-lammps-data", opts->read_lammps, "read the sample from a LAMMPS data file");
-  cmd->add_option("--dim", opts->dim, "dimension of --read-lammps-data (2 or 3)");
-  cmd->add_option("--boundary", opts->boundary, "boundary of --read-lammps-data: lees_edwards | walls");
+  cmd->add_option("--dim", opts->dim, "dimension of --read-lammps-data (2 or 3)")->check(CLI::Range(2, 3));
+  cmd->add_option("--boundary", opts->boundary, "boundary of --read-lammps-data: lees_edwards | walls")
+      ->check(CLI::IsMember({"lees_edwards", "walls"}));
   cmd->add_option("--csv", opts->out_csv, "write the curve rows as CSV");
   cmd->add_option("--json", opts->out_json, "write the result summary as JSON");
   cmd->add_option("--units", opts->out_units, "write units.csv of the curve columns (column, unit, meaning); alone: only that");

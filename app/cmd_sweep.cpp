@@ -61,8 +61,13 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--print-preset", print_preset, "print a built-in preset's JSON (copy it, edit it, pass it to --preset) and exit");
   cmd->add_option("--out", out, "sweep folder (plan.json, samples/, cases/, tables)");
   cmd->add_option("--models", models, "rolling laws to sweep (registry names); default: the preset's seven")->delimiter(',');
-  cmd->add_option("--jobs", jobs, "cases run concurrently (default 2)");
-  cmd->add_flag("--resume", resume, "continue an interrupted sweep: finished cases are kept, never recomputed");
+  cmd->add_option("--jobs", jobs, "cases run concurrently (default 2)")->check(CLI::Range(1, 1024));
+  auto* o_resume = cmd->add_flag("--resume", resume,
+                                 "continue an interrupted sweep: finished cases are kept, never recomputed (a failed case "
+                                 "stays failed: see --retry-failed)");
+  static bool retry_failed = false;
+  cmd->add_flag("--retry-failed", retry_failed, "with --resume: compute again the cases whose result.json says failed")
+      ->needs(o_resume);
   cmd->add_flag("--quiet", quiet, "no progress lines");
   cmd->add_flag("--tables-only", tables_only,
                 "write the tables (and, with packings, the verdicts) of the cases finished so far in --out; compute nothing");
@@ -74,7 +79,8 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_flag("--list-cases", list_cases, "print the ids of the plan's cases (of the --shard or --cases selection) in plan order and stop");
   auto* o_slurm = cmd->add_option("--emit-slurm", emit_slurm,
                                   "print a Slurm job-array script that runs the sweep as N shards into --out (as an "
-                                  "absolute path) and merges them, and stop");
+                                  "absolute path) and merges them, and stop")
+                    ->check(CLI::Range(1, 1000000));
   o_slurm->excludes(o_shard)->excludes(o_cases);
   cmd->callback([o_slurm] {
     // every input checked before any work
@@ -112,7 +118,7 @@ void add_sweep_command(CLI::App& app) {
       return;
     }
     auto backend = sweep::make_solver_backend();
-    const auto summary = sweep::run_sweep(p, {out, resume, quiet, selection}, *backend);
+    const auto summary = sweep::run_sweep(p, {out, resume, quiet, selection, retry_failed}, *backend);
     if (!selection.all()) {
       // a shard holds part of the sweep: its tables would describe missing cases, so none are written
       std::printf("sweep '%s', %s: %zu of %zu cases (%d computed, %d reused, %d failed) in %.0f s in %s/; merge the "

@@ -1,6 +1,8 @@
 // rollbench — verification and benchmark harness for rolling-resistance contact laws in DEM.
 #include <exception>
 #include <iostream>
+#include <new>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 
@@ -18,6 +20,16 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const std::bad_alloc&) {
+    // every size a command reads is checked before it allocates (particles against memory, file
+    // counts against file sizes); this is the fallback for what is not
+    std::cerr << "rollbench: out of memory: the request does not fit the memory this process may use "
+                 "(see the command's size inputs: n, particles, the preset's n_particles)\n";
+    return 2;
+  } catch (const nlohmann::json::exception& e) {
+    // a JSON read that no field check caught: the JSON library's own message
+    std::cerr << "rollbench: unexpected JSON content (" << e.what() << ")\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "rollbench: " << e.what() << "\n";
     return 2;

@@ -1,6 +1,9 @@
 // rollbench — sample preparation (docs/solver.md §2): random non-overlapping insertion at low
 // density, then isotropic compression with the preparation friction until static at the target
 // pressure (or volume fraction).
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <random>
 
@@ -10,6 +13,9 @@
 namespace rollbench::assemblies {
 
 namespace {
+
+constexpr double kPrepBytesPerParticle3D = 2000;
+constexpr double kPrepBytesPerParticle2D = 1000;
 
 // Uniform in [0, 1) from the top 53 bits of mt19937_64 (whose output sequence the standard fixes),
 // so that a seed gives the same sample with any standard library.
@@ -189,8 +195,28 @@ Sample compress(const Model& model, Sample s, const PrepConfig& cfg, const std::
 
 }  // namespace
 
+namespace {
+// The memory a run on n particles needs, refused up front when this machine cannot hold it
+// (physical memory, or RLIMIT_AS if lower). Bytes per particle: measured peak RSS of `rollbench
+// run` preparing 3D and 2D samples (docs: assemblies/README.md, "Memory"), rounded up.
+void check_memory(const PrepConfig& cfg) {
+  const double per_particle = cfg.dim == 3 ? kPrepBytesPerParticle3D : kPrepBytesPerParticle2D;
+  const double need = per_particle * static_cast<double>(cfg.n);
+  double have = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  rlimit lim{};
+  if (::getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY) have = std::min(have, static_cast<double>(lim.rlim_cur));
+  if (have > 0 && need > 0.8 * have)
+    throw InputError("prepare: 'n' = " + format_number(static_cast<double>(cfg.n)) + " particles need about " +
+                     format_number(std::ceil(need / 1e9 * 10) / 10) + " GB of memory (" + format_number(per_particle) +
+                     " bytes per particle in " + std::to_string(cfg.dim) + "D), more than 80 % of the " +
+                     format_number(std::floor(have / 1e9 * 10) / 10) + " GB this machine allows; allowed n up to " +
+                     format_number(std::floor(0.8 * have / per_particle)));
+}
+}  // namespace
+
 Sample prepare_sample(const PrepConfig& cfg, const std::function<void(const PrepProgress&)>& progress) {
   cfg.validate();
+  check_memory(cfg);
   ModelSpec spec = cfg.model;
   spec.tangential_params["mu_s"] = cfg.prep_friction;
   spec.tangential_params["mu_d"] = cfg.prep_friction;

@@ -11,6 +11,9 @@
 #include "any_law.hpp"
 #include "driver.hpp"
 #include "rollbench/util/atomic_file.hpp"
+#include "rollbench/util/checksum.hpp"
+
+#include <cstring>
 
 namespace rollbench::assemblies {
 
@@ -37,7 +40,13 @@ template <class T>
 void get_vec(std::istream& in, std::vector<T>& v) {
   std::uint64_t n = 0;
   get(in, n);
-  if (!in || n > (1ull << 34)) throw std::runtime_error("checkpoint is corrupt");
+  if (!in || n > (1ull << 34)) throw std::runtime_error("a section length is unreadable or beyond 2^34");
+  // a length the file cannot hold is corruption, not an allocation to attempt
+  const auto here = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto left = static_cast<std::uint64_t>(in.tellg() - here);
+  in.seekg(here);
+  if (n * sizeof(T) > left) throw std::runtime_error("a section says " + std::to_string(n) + " elements, more than the file holds");
   v.resize(n);
   in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
 }
@@ -48,7 +57,7 @@ inline void put_str(std::ostream& o, const std::string& s) {
 inline std::string get_str(std::istream& in) {
   std::uint64_t n = 0;
   get(in, n);
-  if (!in || n > (1u << 20)) throw std::runtime_error("checkpoint is corrupt");
+  if (!in || n > (1u << 20)) throw std::runtime_error("the case key's length is unreadable or beyond 2^20");
   std::string s(n, '\0');
   in.read(s.data(), static_cast<std::streamsize>(n));
   return s;
@@ -75,55 +84,134 @@ struct RunState {
   std::vector<CurveRow> rows;
 };
 
+// Checkpoint format 05: "RBCKPT05", the case key, the state (put/put_vec above), "END", then
+// the FNV-1a 64 checksum (util/checksum.hpp) of every byte before it. A checkpoint is read only
+// when its checksum matches and its contents are consistent with the case's sample (lengths N,
+// pair indices < N, finite positions, velocities and ledger); otherwise it is an InputError
+// naming the file and what is wrong, never a different result.
 template <int DIM, class Model>
 void write_checkpoint(const Engine<DIM, Model>& e, const RunState& rs, const std::string& key, const std::string& path) {
-  write_file_atomic(path, [&](std::ostream& o) {
-    o.write("RBCKPT04", 8);
-    put_str(o, key);
-    put(o, e.step_count); put(o, e.time); put(o, e.strain); put(o, e.lees_offset); put(o, e.shear_rate);
-    put(o, e.wall_vx); put(o, e.wall_vg_top); put(o, e.lo); put(o, e.L);
-    put(o, e.strain_since_build); put(o, e.stretch_since_build); put(o, e.rebuilds); put(o, e.r_cut);
-    put(o, e.diss_total); put(o, e.ext_work); put(o, e.remap_work); put(o, e.contact_steps); put(o, e.pair_steps); put(o, e.last);
-    put_vec(o, e.x); put_vec(o, e.v); put_vec(o, e.w); put_vec(o, e.f); put_vec(o, e.t);
-    put_vec(o, e.R); put_vec(o, e.m); put_vec(o, e.inv_m); put_vec(o, e.I); put_vec(o, e.inv_I); put_vec(o, e.rho);
-    put_vec(o, e.id); put_vec(o, e.x0);
-    put_vec(o, e.pi); put_vec(o, e.pj); put_vec(o, e.hist); put_vec(o, e.touch); put_vec(o, e.inc_start); put_vec(o, e.inc);
-    for (int w = 0; w < 2; ++w) { put_vec(o, e.wall_hist[w]); put_vec(o, e.wall_touch[w]); }
-    put_vec(o, e.wall_near); put_vec(o, e.wall_near_list); put(o, e.wall_g_build);
-    put(o, rs.E0); put(o, rs.V0); put(o, rs.servo_integral); put(o, rs.contact_sum); put(o, rs.contact_samples);
-    put_vec(o, rs.rows);
-    o.write("END", 3);
-  });
+  std::ostringstream o(std::ios::binary);
+  o.write("RBCKPT05", 8);
+  put_str(o, key);
+  put(o, e.step_count); put(o, e.time); put(o, e.strain); put(o, e.lees_offset); put(o, e.shear_rate);
+  put(o, e.wall_vx); put(o, e.wall_vg_top); put(o, e.lo); put(o, e.L);
+  put(o, e.strain_since_build); put(o, e.stretch_since_build); put(o, e.rebuilds); put(o, e.r_cut);
+  put(o, e.diss_total); put(o, e.ext_work); put(o, e.remap_work); put(o, e.contact_steps); put(o, e.pair_steps); put(o, e.last);
+  put_vec(o, e.x); put_vec(o, e.v); put_vec(o, e.w); put_vec(o, e.f); put_vec(o, e.t);
+  put_vec(o, e.R); put_vec(o, e.m); put_vec(o, e.inv_m); put_vec(o, e.I); put_vec(o, e.inv_I); put_vec(o, e.rho);
+  put_vec(o, e.id); put_vec(o, e.x0);
+  put_vec(o, e.pi); put_vec(o, e.pj); put_vec(o, e.hist); put_vec(o, e.touch); put_vec(o, e.inc_start); put_vec(o, e.inc);
+  for (int w = 0; w < 2; ++w) { put_vec(o, e.wall_hist[w]); put_vec(o, e.wall_touch[w]); }
+  put_vec(o, e.wall_near); put_vec(o, e.wall_near_list); put(o, e.wall_g_build);
+  put(o, rs.E0); put(o, rs.V0); put(o, rs.servo_integral); put(o, rs.contact_sum); put(o, rs.contact_samples);
+  put_vec(o, rs.rows);
+  o.write("END", 3);
+  std::string bytes = o.str();
+  const std::uint64_t sum = fnv1a64(bytes);
+  bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  write_file_atomic(path, bytes);
+}
+
+// What is wrong with a checkpoint's state, or "" (see write_checkpoint).
+template <int DIM, class Model>
+std::string checkpoint_inconsistency(const Engine<DIM, Model>& e, const RunState& rs, std::size_t N) {
+  const auto len = [&](const char* what, std::size_t got, std::size_t want) {
+    return got == want ? std::string() : std::string(what) + " has length " + std::to_string(got) + ", not " + std::to_string(want);
+  };
+  for (const auto& [what, got] : {std::pair<const char*, std::size_t>{"x", e.x.size()}, {"v", e.v.size()}, {"w", e.w.size()},
+                                  {"f", e.f.size()}, {"t", e.t.size()}, {"R", e.R.size()}, {"m", e.m.size()},
+                                  {"inv_m", e.inv_m.size()}, {"I", e.I.size()}, {"inv_I", e.inv_I.size()},
+                                  {"rho", e.rho.size()}, {"id", e.id.size()}, {"x0", e.x0.size()}})
+    if (auto m = len(what, got, N); !m.empty()) return m + " (the sample has N = " + std::to_string(N) + " particles)";
+  const std::size_t P = e.pi.size();
+  for (const auto& [what, got] : {std::pair<const char*, std::size_t>{"pj", e.pj.size()}, {"hist", e.hist.size()},
+                                  {"touch", e.touch.size()}})
+    if (auto m = len(what, got, P); !m.empty()) return m + " (the pair list has " + std::to_string(P) + " pairs)";
+  if (e.inc.size() != 2 * P) return len("inc", e.inc.size(), 2 * P);
+  if (!e.inc_start.empty() || P > 0)
+    if (auto m = len("inc_start", e.inc_start.size(), N + 1); !m.empty()) return m;
+  for (std::size_t k = 0; k < P; ++k)
+    if (e.pi[k] < 0 || e.pj[k] < 0 || static_cast<std::size_t>(e.pi[k]) >= N || static_cast<std::size_t>(e.pj[k]) >= N ||
+        e.pi[k] == e.pj[k])
+      return "pair " + std::to_string(k) + " joins particles " + std::to_string(e.pi[k]) + " and " + std::to_string(e.pj[k]) +
+             "; allowed two different indices below N = " + std::to_string(N);
+  for (std::size_t k = 0; k + 1 < e.inc_start.size(); ++k)
+    if (e.inc_start[k] < 0 || e.inc_start[k] > e.inc_start[k + 1] || static_cast<std::size_t>(e.inc_start[k + 1]) > e.inc.size())
+      return "the incidence offsets are not ascending within [0, " + std::to_string(e.inc.size()) + "] at particle " + std::to_string(k);
+  for (const auto q : e.inc)
+    if (q < 0 || static_cast<std::size_t>(q) >= 2 * P) return "an incidence entry " + std::to_string(q) + " is not below 2 P = " + std::to_string(2 * P);
+  for (int w = 0; w < 2; ++w)
+    if (e.wall_hist[w].size() != N || e.wall_touch[w].size() != N)
+      return "the wall contact arrays have lengths " + std::to_string(e.wall_hist[w].size()) + " and " +
+             std::to_string(e.wall_touch[w].size()) + ", not N = " + std::to_string(N);
+  for (const auto q : e.wall_near_list)
+    if (q < 0 || static_cast<std::size_t>(q) >= N) return "a wall-neighbour index " + std::to_string(q) + " is not below N";
+  for (std::size_t p = 0; p < N; ++p)
+    if (!is_finite(e.x[p]) || !is_finite(e.v[p]) || !is_finite(e.w[p]) || !is_finite(e.x0[p]) || !(e.R[p] > 0) ||
+        !(e.m[p] > 0) || !(e.I[p] > 0) || !std::isfinite(e.R[p] + e.m[p] + e.I[p] + e.inv_m[p] + e.inv_I[p]))
+      return "particle index " + std::to_string(p) + " has a non-finite or non-positive position, velocity, radius, mass or inertia";
+  const double scalars[] = {e.time, e.strain, e.lees_offset, e.shear_rate, e.wall_vx[0], e.wall_vx[1], e.wall_vg_top,
+                            e.lo[0], e.lo[1], e.lo[2], e.L[0], e.L[1], e.strain_since_build, e.stretch_since_build, e.r_cut,
+                            e.diss_total[0], e.diss_total[1], e.diss_total[2], e.diss_total[3], e.ext_work, e.remap_work,
+                            rs.E0, rs.V0, rs.servo_integral, rs.contact_sum};
+  for (const double v : scalars)
+    if (!std::isfinite(v)) return "a box, time, strain or ledger value is not finite";
+  if (e.step_count < 0 || e.rebuilds < 0 || rs.contact_samples < 0) return "a step or rebuild count is negative";
+  if (e.L[0] <= 0 || e.L[1] <= 0 || (DIM == 3 && e.L[2] <= 0)) return "a box edge is not positive";
+  if (rs.rows.empty()) return "it holds no curve row";
+  return "";
 }
 
 template <int DIM, class Model>
 bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  char magic[8];
-  in.read(magic, 8);
-  if (!in || std::string(magic, 6) != "RBCKPT") throw InputError("'" + path + "' is not a rollbench checkpoint");
-  if (std::string(magic, 8) != "RBCKPT04")
-    throw InputError("checkpoint '" + path + "' has format " + std::string(magic + 6, 2) +
-                     "; this rollbench reads format 04 only: delete the file to run the case from its start");
-  const std::string k = get_str(in);
-  if (k != key)
-    throw InputError("checkpoint '" + path + "' belongs to another case (" + k + "), not to this one (" + key + ")");
-  get(in, e.step_count); get(in, e.time); get(in, e.strain); get(in, e.lees_offset); get(in, e.shear_rate);
-  get(in, e.wall_vx); get(in, e.wall_vg_top); get(in, e.lo); get(in, e.L);
-  get(in, e.strain_since_build); get(in, e.stretch_since_build); get(in, e.rebuilds); get(in, e.r_cut);
-  get(in, e.diss_total); get(in, e.ext_work); get(in, e.remap_work); get(in, e.contact_steps); get(in, e.pair_steps); get(in, e.last);
-  get_vec(in, e.x); get_vec(in, e.v); get_vec(in, e.w); get_vec(in, e.f); get_vec(in, e.t);
-  get_vec(in, e.R); get_vec(in, e.m); get_vec(in, e.inv_m); get_vec(in, e.I); get_vec(in, e.inv_I); get_vec(in, e.rho);
-  get_vec(in, e.id); get_vec(in, e.x0);
-  get_vec(in, e.pi); get_vec(in, e.pj); get_vec(in, e.hist); get_vec(in, e.touch); get_vec(in, e.inc_start); get_vec(in, e.inc);
-  for (int w = 0; w < 2; ++w) { get_vec(in, e.wall_hist[w]); get_vec(in, e.wall_touch[w]); }
-  get_vec(in, e.wall_near); get_vec(in, e.wall_near_list); get(in, e.wall_g_build);
-  get(in, rs.E0); get(in, rs.V0); get(in, rs.servo_integral); get(in, rs.contact_sum); get(in, rs.contact_samples);
-  get_vec(in, rs.rows);
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return false;
+  std::ostringstream all;
+  all << file.rdbuf();
+  std::string bytes = all.str();
+  if (bytes.size() < 8 || bytes.compare(0, 6, "RBCKPT") != 0) throw InputError("'" + path + "' is not a rollbench checkpoint");
+  if (bytes.compare(0, 8, "RBCKPT05") != 0)
+    throw InputError("checkpoint '" + path + "' has format " + bytes.substr(6, 2) +
+                     "; this rollbench reads format 05 only: delete the file to run the case from its start");
+  std::uint64_t stored = 0;
+  if (bytes.size() < 8 + 8 + 3 + sizeof stored) throw InputError("checkpoint '" + path + "' is truncated (" + std::to_string(bytes.size()) + " bytes)");
+  std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
+  bytes.resize(bytes.size() - sizeof stored);
+  if (fnv1a64(bytes) != stored)
+    throw InputError("checkpoint '" + path + "' is corrupt: its checksum does not match its contents (a changed or truncated "
+                     "file); delete it to run the case from its start");
+  const std::size_t N = e.n();  // the case's sample, loaded before
+  std::istringstream in(bytes, std::ios::binary);
+  in.seekg(8);
+  const auto corrupt = [&](const std::string& what) {
+    return InputError("checkpoint '" + path + "' is corrupt: " + what + "; delete it to run the case from its start");
+  };
+  try {
+    const std::string k = get_str(in);
+    if (k != key)
+      throw InputError("checkpoint '" + path + "' belongs to another case (" + k + "), not to this one (" + key + ")");
+    get(in, e.step_count); get(in, e.time); get(in, e.strain); get(in, e.lees_offset); get(in, e.shear_rate);
+    get(in, e.wall_vx); get(in, e.wall_vg_top); get(in, e.lo); get(in, e.L);
+    get(in, e.strain_since_build); get(in, e.stretch_since_build); get(in, e.rebuilds); get(in, e.r_cut);
+    get(in, e.diss_total); get(in, e.ext_work); get(in, e.remap_work); get(in, e.contact_steps); get(in, e.pair_steps); get(in, e.last);
+    get_vec(in, e.x); get_vec(in, e.v); get_vec(in, e.w); get_vec(in, e.f); get_vec(in, e.t);
+    get_vec(in, e.R); get_vec(in, e.m); get_vec(in, e.inv_m); get_vec(in, e.I); get_vec(in, e.inv_I); get_vec(in, e.rho);
+    get_vec(in, e.id); get_vec(in, e.x0);
+    get_vec(in, e.pi); get_vec(in, e.pj); get_vec(in, e.hist); get_vec(in, e.touch); get_vec(in, e.inc_start); get_vec(in, e.inc);
+    for (int w = 0; w < 2; ++w) { get_vec(in, e.wall_hist[w]); get_vec(in, e.wall_touch[w]); }
+    get_vec(in, e.wall_near); get_vec(in, e.wall_near_list); get(in, e.wall_g_build);
+    get(in, rs.E0); get(in, rs.V0); get(in, rs.servo_integral); get(in, rs.contact_sum); get(in, rs.contact_samples);
+    get_vec(in, rs.rows);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& x) {
+    throw corrupt(x.what());
+  }
   char end[3];
   in.read(end, 3);
-  if (!in || std::string(end, 3) != "END") throw InputError("checkpoint '" + path + "' is truncated");
+  if (!in || std::string(end, 3) != "END" || in.peek() != std::char_traits<char>::eof()) throw corrupt("its sections do not end where the file does");
+  if (const std::string why = checkpoint_inconsistency(e, rs, N); !why.empty()) throw corrupt(why);
   if (e.setup.threads > 1) e.slot.resize(e.pi.size());
   return true;
 }
@@ -147,7 +235,7 @@ template <int DIM, class Model>
 void append_snapshot(const Engine<DIM, Model>& e, const std::string& path) {
   constexpr int G = DIM - 1;
   std::ofstream o(path, std::ios::app);
-  if (!o) throw std::runtime_error("cannot append to snapshot file '" + path + "'");
+  if (!o) throw std::runtime_error("cannot write '" + path + "': cannot open the snapshot file to append");
   o.precision(9);
   const bool lees = e.lees();
   const double tilt = lees ? e.lees_offset - e.L[0] * std::floor(e.lees_offset / e.L[0] + 0.5) : 0.0;
@@ -181,8 +269,8 @@ void append_snapshot(const Engine<DIM, Model>& e, const std::string& path) {
       << vf.y << " " << vf.z << " " << wf.x << " " << wf.y << " " << wf.z << " " << e.f[p].x << " " << e.f[p].y << " "
       << e.f[p].z << "\n";
   }
-  o.flush();
-  if (!o) throw std::runtime_error("write to snapshot file '" + path + "' failed");
+  o.close();
+  if (o.fail()) throw std::runtime_error("cannot write '" + path + "': appending a snapshot failed (disk full?)");
 }
 
 template <int DIM, class Model>
@@ -278,13 +366,29 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
     servo.t_int = cfg.servo_integral * servo.tau;
     servo.target = P0;
   }
-  const std::int64_t shear_steps = std::max<std::int64_t>(1, std::llround(cfg.strain_end / (gdot * dt)));
-  const std::int64_t hold_steps = cfg.hold_time > 0 ? std::max<std::int64_t>(1, std::llround(cfg.hold_time / dt)) : 0;
+  // The step counts, checked before the run: a count beyond kMaxSteps cannot finish (and one
+  // beyond 2^63 would overflow llround, undefined); the error names the inputs it comes from.
+  // Intervals longer than the run never fire and are capped, not refused.
+  constexpr double kMaxSteps = 1e12;
+  const auto dt_source = cfg.dt > 0 ? std::string("'dt' = ") + format_number(dt) + " s"
+                                    : std::string("dt = ") + format_number(dt) + " s ('dt_factor' = " + format_number(cfg.dt_factor) +
+                                          " x t_c = " + format_number(ts.t_c) + " s)";
+  const double n_shear = cfg.strain_end / (gdot * dt), n_hold = cfg.hold_time / dt;
+  if (!(n_shear + n_hold <= kMaxSteps))
+    throw InputError("case: 'strain_end' = " + format_number(cfg.strain_end) + " at shear rate " + format_number(gdot) +
+                     " 1/s" + (cfg.hold_time > 0 ? " and 'hold_time' = " + format_number(cfg.hold_time) + " s" : std::string()) +
+                     " with " + dt_source + " needs " + format_number(n_shear + n_hold) + " time steps; allowed at most " +
+                     format_number(kMaxSteps) + " steps (lower strain_end or hold_time, or raise the time step)");
+  const auto interval_steps = [&](double strain) {
+    return std::max<std::int64_t>(1, std::llround(std::min(strain / (gdot * dt), 4 * kMaxSteps)));
+  };
+  const std::int64_t shear_steps = std::max<std::int64_t>(1, std::llround(n_shear));
+  const std::int64_t hold_steps = cfg.hold_time > 0 ? std::max<std::int64_t>(1, std::llround(n_hold)) : 0;
   const std::int64_t hold_out_steps = hold_steps ? std::max<std::int64_t>(1, hold_steps / cfg.hold_outputs) : 1;
   const std::int64_t total_steps = shear_steps + hold_steps;
-  const std::int64_t out_steps = std::max<std::int64_t>(1, std::llround(cfg.output_interval / (gdot * dt)));
-  const std::int64_t snap_steps = cfg.snapshot_interval > 0 ? std::max<std::int64_t>(1, std::llround(cfg.snapshot_interval / (gdot * dt))) : 0;
-  const std::int64_t ckpt_steps = cfg.checkpoint_interval > 0 ? std::max<std::int64_t>(1, std::llround(cfg.checkpoint_interval / (gdot * dt))) : 0;
+  const std::int64_t out_steps = interval_steps(cfg.output_interval);
+  const std::int64_t snap_steps = cfg.snapshot_interval > 0 ? interval_steps(cfg.snapshot_interval) : 0;
+  const std::int64_t ckpt_steps = cfg.checkpoint_interval > 0 ? interval_steps(cfg.checkpoint_interval) : 0;
   constexpr int servo_every = 10;
   const std::string key = case_key(s, cfg, dt, gdot);
 

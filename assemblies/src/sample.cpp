@@ -12,6 +12,7 @@
 #include "rollbench/assemblies/fields.hpp"
 #include "rollbench/laws/params.hpp"
 #include "rollbench/util/atomic_file.hpp"
+#include "rollbench/util/checksum.hpp"
 #include "rollbench/util/particle.hpp"
 
 namespace rollbench::assemblies {
@@ -117,10 +118,13 @@ void Sample::validate(double overlap_tolerance) const {
   }
 }
 
+// Format 2 (docs: assemblies/README.md): the version-1 text, then `checksum <16 hex digits>`
+// (FNV-1a 64 of every byte before that line, util/checksum.hpp) and `end`. Version 1 files
+// (no checksum) are still read, with every count and value checked.
 void Sample::save(const std::string& path) const {
   std::ostringstream o;
   o << std::setprecision(17);
-  o << "rollbench-sample 1\n";
+  o << "rollbench-sample 2\n";
   o << "dim " << dim << "\nboundary " << to_string(boundary) << "\n";
   o << "lo " << lo.x << " " << lo.y << " " << lo.z << "\nhi " << hi.x << " " << hi.y << " " << hi.z << "\n";
   o << "pressure " << pressure << "\nvolume_fraction " << volume_fraction << "\nprep_friction " << prep_friction
@@ -130,33 +134,107 @@ void Sample::save(const std::string& path) const {
   for (std::size_t p = 0; p < size(); ++p)
     o << id[p] << " " << radius[p] << " " << density[p] << " " << x[p].x << " " << x[p].y << " " << x[p].z << " "
       << v[p].x << " " << v[p].y << " " << v[p].z << " " << w[p].x << " " << w[p].y << " " << w[p].z << "\n";
-  o << "end\n";
-  write_file_atomic(path, o.str());
+  std::string text = o.str();
+  text += "checksum " + checksum_hex(fnv1a64(text)) + "\nend\n";
+  write_file_atomic(path, text);
 }
 
-Sample Sample::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("sample file '" + path + "' cannot be opened");
-  Sample s;
-  std::string word, b;
-  int version = 0;
-  in >> word >> version;
-  if (word != "rollbench-sample" || version != 1) throw InputError("'" + path + "' is not a rollbench sample file");
-  std::size_t n = 0;
-  in >> word >> s.dim >> word >> b;
-  s.boundary = boundary_from_string(b);
-  in >> word >> s.lo.x >> s.lo.y >> s.lo.z >> word >> s.hi.x >> s.hi.y >> s.hi.z;
-  in >> word >> s.pressure >> word >> s.volume_fraction >> word >> s.prep_friction >> word >> s.seed;
-  in >> word >> n;
+namespace {
+// One `key values...` header line of a sample file: the key must be the one expected and every
+// value must parse, with nothing left over.
+template <class... T>
+void header_line(std::istream& in, const std::string& path, const char* key, const char* allowed, T&... values) {
   std::string line;
-  std::getline(in, line);
+  if (!std::getline(in, line))
+    throw InputError("sample file '" + path + "' ends before its '" + key + "' line (truncated)");
+  std::istringstream ls(line);
+  std::string word;
+  ls >> word;
+  bool ok = word == key;
+  ((ok = ok && static_cast<bool>(ls >> values)), ...);
+  std::string rest;
+  if (!ok || (ls >> rest))
+    throw InputError("sample file '" + path + "': line '" + line + "' is not allowed; allowed '" + key + " " + allowed + "'");
+}
+}  // namespace
+
+Sample Sample::load(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError("sample file '" + path + "' cannot be opened");
+  std::ostringstream all;
+  all << file.rdbuf();
+  const std::string text = all.str();
+  std::istringstream in(text);
+  Sample s;
+  std::string word, b, line;
+  int version = 0;
+  {
+    std::getline(in, line);
+    std::istringstream ls(line);
+    ls >> word >> version;
+    if (word != "rollbench-sample" || (version != 1 && version != 2))
+      throw InputError("'" + path + "' is not a rollbench sample file (first line '" + line.substr(0, 60) +
+                       "'; allowed 'rollbench-sample 1' or 'rollbench-sample 2')");
+  }
+  if (version == 2) {
+    const auto at = text.rfind("\nchecksum ");
+    if (at == std::string::npos)
+      throw InputError("sample file '" + path + "' has no 'checksum' line (truncated or corrupt); prepare the sample again");
+    std::istringstream cs(text.substr(at + 1));
+    std::string key, hex, tail;
+    cs >> key >> hex >> tail;
+    const std::string want = checksum_hex(fnv1a64(std::string_view(text).substr(0, at + 1)));
+    if (hex != want || tail != "end")
+      throw InputError("sample file '" + path + "' is corrupt: its checksum is '" + hex + "', its contents give '" + want +
+                       "' (a changed or truncated file); prepare the sample again");
+  }
+  std::size_t n = 0;
+  header_line(in, path, "dim", "2|3", s.dim);
+  header_line(in, path, "boundary", "lees_edwards|walls", b);
+  s.boundary = boundary_from_string(b);
+  header_line(in, path, "lo", "x y z", s.lo.x, s.lo.y, s.lo.z);
+  header_line(in, path, "hi", "x y z", s.hi.x, s.hi.y, s.hi.z);
+  header_line(in, path, "pressure", "P", s.pressure);
+  header_line(in, path, "volume_fraction", "phi", s.volume_fraction);
+  header_line(in, path, "prep_friction", "mu", s.prep_friction);
+  header_line(in, path, "seed", "a whole number >= 0", s.seed);
+  {
+    // the count, as a whole number that the file can hold (a particle line is at least 24 bytes)
+    std::getline(in, line);
+    std::istringstream ls(line);
+    std::string count, rest;
+    ls >> word >> count;
+    const bool digits = !count.empty() && count.find_first_not_of("0123456789") == std::string::npos && count.size() < 19;
+    if (word != "particles" || !digits || (ls >> rest))
+      throw InputError("sample file '" + path + "': line '" + line + "' is not allowed; allowed 'particles N', N a whole number");
+    n = std::stoull(count);
+    if (n > text.size() / 24)
+      throw InputError("sample file '" + path + "' says 'particles " + count + "', more than its " +
+                       std::to_string(text.size()) + " bytes can hold (a particle line is at least 24 bytes)");
+  }
   std::getline(in, line);  // column comment
   s.id.resize(n); s.radius.resize(n); s.density.resize(n); s.x.resize(n); s.v.resize(n); s.w.resize(n);
-  for (std::size_t p = 0; p < n; ++p)
-    in >> s.id[p] >> s.radius[p] >> s.density[p] >> s.x[p].x >> s.x[p].y >> s.x[p].z >> s.v[p].x >> s.v[p].y >>
-        s.v[p].z >> s.w[p].x >> s.w[p].y >> s.w[p].z;
-  in >> word;
-  if (!in || word != "end") throw InputError("sample file '" + path + "' is truncated (no 'end' after " + std::to_string(n) + " particles)");
+  for (std::size_t p = 0; p < n; ++p) {
+    if (!std::getline(in, line) || line == "end" || line.rfind("checksum", 0) == 0)
+      throw InputError("sample file '" + path + "' says 'particles " + std::to_string(n) + "' but holds " +
+                       std::to_string(p) + " particle lines");
+    std::istringstream ls(line);
+    std::string rest;
+    if (!(ls >> s.id[p] >> s.radius[p] >> s.density[p] >> s.x[p].x >> s.x[p].y >> s.x[p].z >> s.v[p].x >> s.v[p].y >>
+          s.v[p].z >> s.w[p].x >> s.w[p].y >> s.w[p].z) || (ls >> rest))
+      throw InputError("sample file '" + path + "': particle line " + std::to_string(p + 1) + " '" + line.substr(0, 120) +
+                       "' is not allowed; allowed 12 numbers: id radius density x y z vx vy vz wx wy wz");
+  }
+  std::getline(in, line);
+  if (version == 2 && line.rfind("checksum", 0) == 0) std::getline(in, line);
+  if (line != "end")
+    throw InputError("sample file '" + path + "' says 'particles " + std::to_string(n) + "' but line " +
+                     std::to_string(n + 12) + " is '" + line.substr(0, 120) + "', not 'end' (more particle lines than the count, or truncated)");
+  try {
+    s.validate();
+  } catch (const InputError& e) {
+    throw InputError("sample file '" + path + "': " + e.what());
+  }
   return s;
 }
 
@@ -190,7 +268,9 @@ Sample read_lammps_data(const std::string& path, int dim, Boundary boundary) {
   std::string line;
   std::getline(in, line);  // title
   std::size_t natoms = 0;
-  bool have_atoms = false;
+  bool have_atoms = false, have_count = false;
+  std::error_code size_ec;
+  const auto file_bytes = static_cast<std::size_t>(std::filesystem::file_size(path, size_ec));
   std::unordered_map<std::int64_t, std::size_t> index;
   auto strip = [](std::string l) {
     const auto h = l.find('#');
@@ -203,13 +283,26 @@ Sample read_lammps_data(const std::string& path, int dim, Boundary boundary) {
     std::string a, b, c;
     double v1, v2;
     if (l.find("atoms") != std::string::npos && !(l.find("Atoms") != std::string::npos)) {
-      ls >> natoms;
+      // `N atoms`: N a whole number, nothing else on the line (`2e2 atoms` is not 200)
+      std::string count, word, rest;
+      ls >> count >> word;
+      if (word != "atoms" || (ls >> rest) || count.empty() || count.find_first_not_of("0123456789") != std::string::npos ||
+          count.size() > 18)
+        throw InputError("LAMMPS data file '" + path + "': header line '" + line + "' is not allowed; allowed 'N atoms', N a whole number");
+      natoms = std::stoull(count);
+      if (natoms == 0) throw InputError("LAMMPS data file '" + path + "': header line '" + line + "': 0 atoms; allowed at least 1");
+      if (natoms > file_bytes / 14)
+        throw InputError("LAMMPS data file '" + path + "': header line '" + line + "' says " + count + " atoms, more than its " +
+                         std::to_string(file_bytes) + " bytes can hold (an Atoms line is at least 14 bytes)");
+      have_count = true;
     } else if (l.find("xlo xhi") != std::string::npos) {
-      ls >> v1 >> v2; s.lo.x = v1; s.hi.x = v2;
+      if (!(ls >> v1 >> v2)) throw InputError("LAMMPS data file '" + path + "': box line '" + line + "' is not allowed; allowed 'lo hi xlo xhi' (two numbers)");
+      s.lo.x = v1; s.hi.x = v2;
     } else if (l.find("ylo yhi") != std::string::npos) {
-      ls >> v1 >> v2; s.lo.y = v1; s.hi.y = v2;
+      if (!(ls >> v1 >> v2)) throw InputError("LAMMPS data file '" + path + "': box line '" + line + "' is not allowed; allowed 'lo hi xlo xhi' (two numbers)");
+      s.lo.y = v1; s.hi.y = v2;
     } else if (l.find("zlo zhi") != std::string::npos) {
-      ls >> v1 >> v2;
+      if (!(ls >> v1 >> v2)) throw InputError("LAMMPS data file '" + path + "': box line '" + line + "' is not allowed; allowed 'lo hi xlo xhi' (two numbers)");
       if (dim == 3) { s.lo.z = v1; s.hi.z = v2; }
     } else if (l.find("xy xz yz") != std::string::npos) {
       double xy, xz, yz;
@@ -219,11 +312,14 @@ Sample read_lammps_data(const std::string& path, int dim, Boundary boundary) {
     } else if (line.rfind("Atoms", 0) == 0) {
       if (line.find("sphere") == std::string::npos && line.find('#') != std::string::npos)
         throw InputError("LAMMPS data file '" + path + "': Atoms section is not atom_style sphere: '" + line + "'");
+      if (!have_count) throw InputError("LAMMPS data file '" + path + "': no 'N atoms' header line before the Atoms section");
       std::getline(in, line);  // blank
       s.id.resize(natoms); s.radius.resize(natoms); s.density.resize(natoms);
       s.x.assign(natoms, {}); s.v.assign(natoms, {}); s.w.assign(natoms, {});
       for (std::size_t p = 0; p < natoms; ++p) {
-        std::getline(in, line);
+        if (!std::getline(in, line) || strip(line).find_first_not_of(" \t\r") == std::string::npos)
+          throw InputError("LAMMPS data file '" + path + "': the Atoms section ends after " + std::to_string(p) +
+                           " lines; the header says " + std::to_string(natoms) + " atoms");
         std::istringstream as(line);
         int type;
         double diam, dens, px, py, pz;
@@ -234,12 +330,25 @@ Sample read_lammps_data(const std::string& path, int dim, Boundary boundary) {
         s.x[p] = {px, py, dim == 3 ? pz : 0.0};
         index[s.id[p]] = p;
       }
+      // the section must end here: another atom line means the header's count is too small
+      if (std::getline(in, line)) {
+        std::istringstream as(line);
+        std::int64_t aid;
+        int type;
+        double diam;
+        if (strip(line).find_first_not_of(" \t\r") != std::string::npos && (as >> aid >> type >> diam))
+          throw InputError("LAMMPS data file '" + path + "': the Atoms section holds more than the " + std::to_string(natoms) +
+                           " atoms of its header ('" + std::to_string(natoms) + " atoms'); line '" + line.substr(0, 80) + "' follows");
+        if (line.rfind("Velocities", 0) == 0) throw InputError("LAMMPS data file '" + path + "': no blank line before Velocities");
+      }
       have_atoms = true;
     } else if (line.rfind("Velocities", 0) == 0) {
       if (!have_atoms) throw InputError("LAMMPS data file '" + path + "': Velocities before Atoms");
       std::getline(in, line);
       for (std::size_t p = 0; p < natoms; ++p) {
-        std::getline(in, line);
+        if (!std::getline(in, line))
+          throw InputError("LAMMPS data file '" + path + "': the Velocities section ends after " + std::to_string(p) +
+                           " lines; the header says " + std::to_string(natoms) + " atoms");
         std::istringstream vs(line);
         std::int64_t aid;
         double a1, a2, a3, b1, b2, b3;

@@ -7,3 +7,10 @@ add_test(NAME assemblies_solver COMMAND assemblies_tests --gtest_filter=-*Slow*)
 set_tests_properties(assemblies_solver PROPERTIES LABELS assemblies TIMEOUT 600)
 add_test(NAME assemblies_mu_slow COMMAND assemblies_tests --gtest_filter=*Slow*)
 set_tests_properties(assemblies_mu_slow PROPERTIES LABELS "assemblies;slow" TIMEOUT 1200)
+
+# Files read back cannot lie: a checkpoint and a sample file with a byte changed at many offsets,
+# or cut short, are errors naming the file (ctest label robustness).
+add_executable(assemblies_robustness_tests robustness_tests.cpp)
+target_link_libraries(assemblies_robustness_tests PRIVATE rollbench_assemblies rollbench_warnings GTest::gtest_main)
+add_test(NAME assemblies_robustness COMMAND assemblies_robustness_tests)
+set_tests_properties(assemblies_robustness PROPERTIES LABELS "robustness;assemblies" TIMEOUT 600)

@@ -1,6 +1,13 @@
 // rollbench sweep — tidy CSV (see io.hpp).
 #include "rollbench/sweep/io.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +23,61 @@ std::string read_file(const fs::path& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+nlohmann::json read_json_file(const fs::path& path) {
+  const std::string text = read_file(path);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("'" + path.string() + "' is not valid JSON (" + std::to_string(text.size()) +
+                             " bytes; truncated or corrupt: " + e.what() + ")");
+  }
+}
+
+nlohmann::json read_result_json(const fs::path& path) {
+  nlohmann::json j;
+  try {
+    j = read_json_file(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + "; delete its case folder '" + path.parent_path().string() +
+                             "' and resume the sweep to compute the case again");
+  }
+  const auto bad = [&](const char* key, const char* allowed) {
+    return std::runtime_error("case result '" + path.string() + "': '" + key + "' = " +
+                              (j.is_object() && j.contains(key) ? j.at(key).dump() : std::string("(missing)")) +
+                              " is not allowed; allowed " + allowed + "; delete its case folder '" +
+                              path.parent_path().string() + "' and resume the sweep to compute the case again");
+  };
+  if (!j.is_object()) throw bad("status", "a JSON object with the case's result");
+  for (const char* k : {"status", "message"})
+    if (!j.contains(k) || !j.at(k).is_string()) throw bad(k, "a string");
+  if (!j.contains("wall_seconds") || !j.at("wall_seconds").is_number()) throw bad("wall_seconds", "a number");
+  for (const char* k : {"steps", "n_particles"})
+    if (!j.contains(k) || !j.at(k).is_number_integer() || j.at(k).get<long long>() < 0) throw bad(k, "a whole number >= 0");
+  if (j.contains("fast_path") && !j.at("fast_path").is_boolean()) throw bad("fast_path", "true or false");
+  return j;
+}
+
+FolderLock::FolderLock(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create folder '" + dir.string() + "': " + ec.message());
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) throw std::runtime_error("cannot open folder '" + dir.string() + "' to lock it: " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK)
+      throw std::runtime_error("folder '" + dir.string() + "' is in use by another rollbench process (a sweep or a merge "
+                               "writing into it); wait until it ends, or choose another --out");
+    throw std::runtime_error("cannot lock folder '" + dir.string() + "': " + std::strerror(err));
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the flock
 }
 
 void CsvTable::add(std::vector<std::string> row) {

@@ -23,7 +23,7 @@ SweepAnalysis analyse_sweep(const Preset& p, const fs::path& dir) {
       d.status = CaseStatus::missing;
     } else {
       const fs::path f = case_dir(dir, c) / "result.json";
-      const auto j = nlohmann::json::parse(read_file(f));
+      const auto j = read_result_json(f);
       d.status = parse_word<CaseStatus>(j.at("status").get<std::string>(), f.string());
       d.message = j.at("message").get<std::string>();
       d.wall_seconds = j.at("wall_seconds").get<double>();

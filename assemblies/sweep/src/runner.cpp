@@ -203,8 +203,6 @@ bool all_finite(const CurveRow& r) {
 void prepare_folder(const Preset& p, const SweepOptions& o, const std::vector<CaseSpec>& selected) {
   const fs::path plan_file = o.out / "plan.json";
   const std::string plan = plan_json(p);
-  if (fs::exists(o.out) && !fs::is_directory(o.out))
-    throw std::invalid_argument("sweep output '" + o.out.string() + "' exists and is not a folder");
   if (fs::exists(plan_file)) {
     if (o.resume) {
       if (read_file(plan_file) != plan)
@@ -235,16 +233,36 @@ void prepare_folder(const Preset& p, const SweepOptions& o, const std::vector<Ca
 SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& backend) {
   validate(p);
   if (o.out.empty()) throw std::invalid_argument("sweep: no output folder given");
+  if (o.retry_failed && !o.resume) throw std::invalid_argument("sweep: --retry-failed needs --resume");
   const auto cases = select_cases(enumerate_cases(p), o.selection);
+  if (fs::exists(o.out) && !fs::is_directory(o.out))
+    throw std::invalid_argument("sweep output '" + o.out.string() + "' exists and is not a folder");
+  const FolderLock lock(o.out);  // one process per sweep folder, before anything in it is touched
   prepare_folder(p, o, cases);
   const auto t0 = Clock::now();
 
   std::vector<CaseSpec> todo;
   std::set<std::string> samples_needed;
+  std::vector<std::string> kept_failed;
   for (const auto& c : cases) {
-    if (case_finished(o.out, c)) continue;
+    if (case_finished(o.out, c)) {
+      // a finished case is read now: a truncated or corrupt result.json is an error before any work
+      const fs::path f = case_dir(o.out, c) / "result.json";
+      const auto j = read_result_json(f);
+      if (parse_word<CaseStatus>(j.at("status").get<std::string>(), f.string()) != CaseStatus::failed) continue;
+      if (!o.retry_failed) {
+        kept_failed.push_back(c.id() + " (" + j.at("message").get<std::string>() + ")");
+        continue;
+      }
+    }
     todo.push_back(c);
     samples_needed.insert(c.sample_id());
+  }
+  if (!kept_failed.empty()) {
+    std::fprintf(stderr,
+                 "[sweep] %zu case(s) failed in an earlier run and stay failed under --resume (their result.json is "
+                 "kept), first: %s; to compute them again, run with --resume --retry-failed\n",
+                 kept_failed.size(), kept_failed.front().c_str());
   }
   if (!o.quiet)
     std::fprintf(stderr, "[sweep] preset '%s'%s: %zu cases (%zu finished earlier, %zu to run), %d at a time, backend %s\n",
@@ -350,7 +368,7 @@ SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& back
       ++sum.computed;
     } else {
       const fs::path f = case_dir(o.out, c) / "result.json";
-      const auto j = nlohmann::json::parse(read_file(f));
+      const auto j = read_result_json(f);
       sum.cases.push_back({c, parse_word<CaseStatus>(j.at("status").get<std::string>(), f.string()), j.at("wall_seconds").get<double>(),
                            j.at("steps").get<long long>(), j.at("n_particles").get<int>()});
       ++sum.reused;

@@ -127,7 +127,7 @@ void check_selection_record(const fs::path& out, const CaseSelection& s, const s
   std::vector<std::string> recorded_ids;
   bool whole = true;
   if (fs::exists(f)) {
-    const auto j = nlohmann::json::parse(read_file(f));
+    const auto j = read_json_file(f);
     recorded = j.at("selection").get<std::string>();
     recorded_ids = j.at("cases").get<std::vector<std::string>>();
     whole = false;
@@ -167,7 +167,7 @@ std::map<std::string, fs::path> case_files(const fs::path& dir) {
 // result.json without its wall-clock time, the one field that depends on the machine and its
 // load rather than on (plan, case, sample).
 std::string result_without_wall_time(const fs::path& f) {
-  auto j = nlohmann::ordered_json::parse(read_file(f));
+  auto j = read_json_file(f);
   j.erase("wall_seconds");
   return j.dump(2);
 }
@@ -221,6 +221,9 @@ MergeSummary merge_shards(const Preset& p, const fs::path& out, const std::vecto
                                 "); pass the --preset and --models the shards were run with");
 
   // 2. the output: absent, empty, or a sweep folder (not a shard) of the same plan
+  if (fs::exists(out) && !fs::is_directory(out))
+    throw std::invalid_argument("merge: output '" + out.string() + "' exists and is not a folder");
+  const FolderLock lock(out);  // one process per sweep folder (a running sweep or merge into it is refused)
   bool out_has_plan = false;
   if (fs::exists(out)) {
     if (!fs::is_directory(out)) throw std::invalid_argument("merge: output '" + out.string() + "' exists and is not a folder");

@@ -156,11 +156,15 @@ template <class T>
 
 // A number against its field's range (NaN and ±Inf are never allowed).
 template <class T>
-void check_number(std::string_view what, const FieldSpec<T>& f, double v) {
+bool in_range(const FieldSpec<T>& f, double v) {
   bool ok = std::isfinite(v);
   ok = ok && (f.lo_open ? v > f.lo : v >= f.lo);
   ok = ok && (f.hi_open ? v < f.hi : v <= f.hi);
-  if (!ok) reject(what, f, format_number(v));
+  return ok;
+}
+template <class T>
+void check_number(std::string_view what, const FieldSpec<T>& f, double v) {
+  if (!in_range(f, v)) reject(what, f, format_number(v));
 }
 
 // Every numeric field of c in its range; then the type's cross-field rules
@@ -346,9 +350,11 @@ T fields_from_json(const J& j, std::string_view what, T c = T{}) {
               if (!v.is_number()) reject(what, f, v.dump());
               const double d = v.template get<double>();
               if (v.is_number_float() && d != std::floor(d)) reject(what, f, v.dump());
-              if (v.is_number_unsigned()) check_number(what, f, static_cast<double>(v.template get<std::uint64_t>()));
-              else if (v.is_number_integer()) check_number(what, f, static_cast<double>(v.template get<std::int64_t>()));
-              else check_number(what, f, d);
+              // the value as written in the file (4294967496, not 4.29497e+09)
+              if (v.is_number_unsigned() ? !in_range(f, static_cast<double>(v.template get<std::uint64_t>()))
+                  : v.is_number_integer() ? !in_range(f, static_cast<double>(v.template get<std::int64_t>()))
+                                          : !in_range(f, d))
+                reject(what, f, v.dump());
               if (d < static_cast<double>(std::numeric_limits<M>::lowest()) || d > static_cast<double>(std::numeric_limits<M>::max()))
                 reject(what, f, v.dump());
               if (v.is_number_float()) c.*m = static_cast<M>(d);

@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,6 +30,30 @@ using rollbench::temporary_name;
 using rollbench::write_file_atomic;
 
 std::string read_file(const fs::path& path);
+
+// A JSON file of a sweep folder (a case's result.json, shard.json), parsed; a file that is not
+// valid JSON (truncated, corrupt) is a std::runtime_error naming the file and what to do.
+nlohmann::json read_json_file(const fs::path& path);
+
+// A case's result.json, parsed and checked: "status", "message" strings, "wall_seconds" a
+// number, "steps", "n_particles" whole numbers; a missing or mistyped key is a
+// std::runtime_error naming the file, the key, its value and what is allowed.
+nlohmann::json read_result_json(const fs::path& path);
+
+// An exclusive lock on a sweep folder for the lifetime of the object: flock(2) on the folder
+// itself, so there is no lock file to leave behind and the kernel releases the lock when the
+// process ends (even by SIGKILL). A folder another rollbench process holds (a running sweep or
+// merge) is refused with std::runtime_error naming it. The folder is created if absent.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& dir);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 // A number as the CSV files print it: "%.10g"; NaN as "nan", ±Inf as "inf"/"-inf"
 // (rollbench/util/format.hpp at kTableDigits).

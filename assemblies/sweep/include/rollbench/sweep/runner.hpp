@@ -98,6 +98,9 @@ struct SweepOptions {
   bool resume = false;
   bool quiet = false;
   CaseSelection selection{};  // the plan's cases this run does (shard.hpp); default: all of them
+  // with resume: also compute again the cases whose result.json says "failed" (without it a
+  // failed case stays failed, and the sweep says so)
+  bool retry_failed = false;
 };
 
 // What happened to one case in this invocation.

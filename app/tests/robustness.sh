@@ -1,0 +1,230 @@
+#!/usr/bin/env bash
+# ctest `robustness` (app/CMakeLists.txt): a table of bad inputs to the rollbench commands, one
+# row per input. Each row gives the command, the exit code it must end with, the words its
+# message must hold (the field or file, the value, what is allowed) and the files that must not
+# exist afterwards (a finished-looking output of a run that failed). A row is
+#   clear   the exit code is the one expected and every word is in the output, no forbidden file;
+#   unclear it failed as it should, but the message lacks a word or a forbidden file was left;
+#   crash   it ended on a signal (SIGSEGV, SIGABRT: an uncaught exception) or printed a terminate;
+#   silent  it exited 0 where an error was due (or, for a row that expects 0, lacked its words).
+# Writes that fail by construction use RLIMIT_FSIZE (`ulimit -f 0`, SIGXFSZ ignored so that the
+# write returns EFBIG): every write to a regular file fails, as on a full disk.
+#
+# usage: robustness.sh ROLLBENCH WORK_DIR [--tally]   (--tally: print the counts, always exit 0)
+set -u
+RB=$1
+W=$2
+TALLY=${3:-}
+rm -rf "$W"
+mkdir -p "$W"
+cd "$W" || exit 1
+
+declare -A count=([tried]=0 [clear]=0 [unclear]=0 [crash]=0 [silent]=0)
+fails=()
+
+# row ID CLASS EXPECT_RC 'word|word' 'forbidden|file' 'shell command'
+#   EXPECT_RC: a number, 'cli' (any CLI11 usage error: 100..127) or 'nz' (any error exit, 1..127)
+row() {
+  local id=$1 cls=$2 want=$3 words=$4 forbid=$5 cmd=$6
+  local out rc verdict="clear" why=""
+  out=$(bash -c "$cmd" 2>&1)
+  rc=$?
+  count[tried]=$((count[tried] + 1))
+  if ((rc >= 128)) || grep -q "terminate called\|Segmentation fault\|Traceback (most recent" <<<"$out"; then
+    verdict=crash
+    why="rc $rc"
+  elif [[ $want == 0 ]]; then
+    [[ $rc == 0 ]] || { verdict=unclear; why="rc $rc, want 0"; }
+  elif [[ $rc == 0 ]]; then
+    verdict=silent
+    why="exit 0"
+  elif [[ $want == nz ]]; then
+    ((rc > 0 && rc < 128)) || { verdict=unclear; why="rc $rc, want an error exit (1..127)"; }
+  elif [[ $want == cli ]]; then
+    ((rc >= 100 && rc < 128)) || { verdict=unclear; why="rc $rc, want a CLI usage error (100..127)"; }
+  elif [[ $rc != "$want" ]]; then
+    verdict=unclear
+    why="rc $rc, want $want"
+  fi
+  if [[ $verdict == clear || ($verdict == unclear && -z $why) ]]; then :; fi
+  if [[ $verdict != crash && $verdict != silent ]]; then
+    IFS='|' read -ra ws <<<"$words"
+    for w in "${ws[@]}"; do
+      [[ -z $w ]] && continue
+      if ! grep -qF -- "$w" <<<"$out"; then
+        if [[ $want == 0 ]]; then verdict=silent; else verdict=unclear; fi
+        why="$why; no '$w' in the message"
+      fi
+    done
+    IFS='|' read -ra fs <<<"$forbid"
+    for f in "${fs[@]}"; do
+      [[ -z $f || $f == - ]] && continue
+      if compgen -G "$f" >/dev/null; then
+        verdict=unclear
+        why="$why; left '$f'"
+      fi
+    done
+  fi
+  count[$verdict]=$((count[$verdict] + 1))
+  printf '%-8s %-7s %-34s %s\n' "$cls" "$verdict" "$id" "${why#; }"
+  if [[ $verdict != clear ]]; then
+    fails+=("$id ($verdict): $cmd"$'\n'"    -> $(head -c 600 <<<"$out")")
+  fi
+}
+
+# ---- fixtures: a small 2D sample and a valid case
+MODEL='"model": {"normal": "linear_spring_dashpot", "normal_params": {"k_n": 1000, "e": 0.5}, "tangential": "spring_dashpot_slider", "tangential_params": {"k_t": 500, "mu_s": 0.4, "mu_d": 0.4}}'
+PREP='"prepare": {"dim": 2, "n": 64, "r_min": 0.0008, "r_max": 0.0012, "density": 2500, "pressure": 1.0, "seed": 3, '$MODEL'}'
+CASE='"case": {"inertial_number": 0.01, "strain_end": 0.01, "output_interval": 0.01, '$MODEL'}'
+good() { echo "{\"sample\": {\"file\": \"s.sample\"}, $PREP, $CASE ${1:-}}"; }
+good >good.json
+if ! "$RB" run --case good.json >setup.log 2>&1 || [[ ! -f s.sample ]]; then
+  echo "fixture: rollbench run --case good.json failed:"
+  cat setup.log
+  exit 1
+fi
+# a case with its own JSON text in place of the valid case
+with_case() { echo "{\"sample\": {\"file\": \"s.sample\"}, $PREP, \"case\": {$1, $MODEL}}"; }
+mk() { cat >"$1"; }
+
+# ---- class 2: writes that fail (RLIMIT_FSIZE 0: every write to a file fails, as on a full disk)
+FULL='trap "" XFSZ; ulimit -f 0;'
+row run_json_disk_full 2-write 2 "result.json|cannot write" "full_result.json" \
+  "$FULL $RB run --case good.json --json full_result.json"
+row run_csv_disk_full 2-write 2 "full_curve.csv|cannot write" "full_curve.csv" \
+  "$FULL $RB run --case good.json --csv full_curve.csv"
+row run_units_disk_full 2-write 2 "full_units.csv|cannot write" "full_units.csv|full_units.csv*.tmp" \
+  "$FULL $RB run --units full_units.csv"
+row run_lammps_disk_full 2-write 2 "full.data|cannot write" "full.data|full.data*.tmp" \
+  "$FULL $RB run --case good.json --write-lammps-data full.data"
+with_case '"inertial_number": 0.01, "strain_end": 0.01, "output_interval": 0.01, "snapshot_interval": 0.005, "snapshot_path": "full_snap.dump"' >snap.json
+row run_snapshot_disk_full 2-write 2 "full_snap.dump" "full_res2.json" \
+  "$FULL $RB run --case snap.json --json full_res2.json"
+row sweep_disk_full 2-write 2 "plan.json|cannot write" "full_sweep/plan.json" \
+  "$FULL $RB sweep --preset tiny --out full_sweep --quiet"
+row verify_disk_full 2-write 2 "cannot write|verdicts" "full_verify/verdicts.json" \
+  "$FULL $RB verify --law luding_spring --protocol hysteresis --out full_verify"
+
+# ---- class 3: numbers narrowed or derived counts overflowing
+echo "{\"prepare\": {\"dim\": 2, \"n\": 4294967496}}" >n_big.json
+row run_n_beyond_int 3-number 2 "'n' = 4294967496|1e+09" "-" "$RB run --case n_big.json"
+echo "{\"prepare\": {\"dim\": 2, \"n\": 2.7}}" >n_frac.json
+row run_n_fraction 3-number 2 "'n' = 2.7|whole number" "-" "$RB run --case n_frac.json"
+with_case '"inertial_number": 0.01, "seed": -1' >seed.json
+row run_seed_negative 3-number 2 "'seed' = -1|[0, inf)" "-" "$RB run --case seed.json"
+row run_threads_negative 3-number cli "--threads|-3" "-" "$RB run --case good.json --threads -3"
+row run_threads_text 3-number cli "--threads|two" "-" "$RB run --case good.json --threads two"
+with_case '"inertial_number": 0.01, "strain_end": 1e300, "output_interval": 0.01' >steps_big.json
+row run_strain_end_steps 3-count 2 "strain_end|steps|1e+300" "se.json" "$RB run --case steps_big.json --json se.json"
+with_case '"inertial_number": 0.01, "strain_end": 0.01, "output_interval": 0.01, "dt": 1e-300' >dt_tiny.json
+row run_dt_steps 3-count 2 "'dt'|steps|1e-300" "dt.json" "$RB run --case dt_tiny.json --json dt.json"
+row sweep_jobs_negative 3-number cli "--jobs|-3" "jobs_sweep/plan.json" "$RB sweep --preset tiny --jobs -3 --out jobs_sweep --quiet"
+row sweep_emit_slurm_zero 3-number nz "--emit-slurm|0" "-" "$RB sweep --preset tiny --emit-slurm 0 --out slurm_x"
+row bench_pairs_zero 3-number cli "--pairs|0" "-" "$RB bench --pairs 0 --out bench_x"
+echo "{\"prepare\": {\"dim\": 3, \"n\": 1000000000, \"r_min\": 0.001, \"r_max\": 0.001, \"density\": 2500, \"pressure\": 1, $MODEL}}" >n_huge.json
+row run_n_memory 3-count 2 "'n' = 1e+09|memory|GB" "-" "ulimit -v 8000000; $RB run --case n_huge.json"
+
+# ---- class 4: readers that trust headers
+# 200 disks of diameter 1 mm on a 20 x 10 grid of pitch 1.5 mm (no overlap), headed '150 atoms'
+{
+  printf 'LAMMPS data file\n\n150 atoms\n1 atom types\n\n0 0.03 xlo xhi\n0 0.015 ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n'
+  awk 'BEGIN { for (i = 0; i < 200; ++i) printf "%d 1 0.001 2500 %.5f %.5f 0\n", i + 1, (i % 20) * 0.0015 + 0.00075, int(i / 20) * 0.0015 + 0.00075 }'
+} >atoms150.data
+sed 's/^150 atoms/200 atoms/' atoms150.data >atoms200.data
+"$RB" run --read-lammps-data atoms200.data --dim 2 --write-lammps-data back200.data >lammps.log 2>&1 ||
+  { echo "fixture: atoms200.data is not read:"; cat lammps.log; exit 1; }
+row lammps_count_short 4-reader 2 "atoms150.data|150|atoms" "back150.data" "$RB run --read-lammps-data atoms150.data --dim 2 --write-lammps-data back150.data"
+sed 's/^150 atoms/2e2 atoms/' atoms150.data >atoms2e2.data
+row lammps_count_exp 4-reader 2 "atoms2e2.data|2e2" "back2e2.data" "$RB run --read-lammps-data atoms2e2.data --dim 2 --write-lammps-data back2e2.data"
+sed 's/^150 atoms/250 atoms/' atoms150.data >atoms250.data
+row lammps_count_long 4-reader 2 "atoms250.data|250" "back250.data" "$RB run --read-lammps-data atoms250.data --dim 2 --write-lammps-data back250.data"
+# the count checks on a format-1 file (no checksum: the committed samples); a format-2 file with
+# a count changed fails its checksum first
+sed '1s/.*/rollbench-sample 1/; /^checksum /d' s.sample >v1.sample
+awk '/^particles/{print "particles 70"; next} {print}' s.sample >count70_v2.sample
+row sample_v2_changed 1-checksum 2 "count70_v2.sample|checksum" "-" "echo '{\"sample\": {\"file\": \"count70_v2.sample\"}, $CASE}' > c70v2.json; $RB run --case c70v2.json"
+awk '/^particles/{print "particles 70"; next} {print}' v1.sample >count70.sample
+row sample_count_more 4-reader 2 "count70.sample|70" "-" "echo '{\"sample\": {\"file\": \"count70.sample\"}, $CASE}' > c70.json; $RB run --case c70.json"
+awk '/^particles/{print "particles 60"; next} {print}' v1.sample >count60.sample
+row sample_count_fewer 4-reader 2 "count60.sample|60" "-" "echo '{\"sample\": {\"file\": \"count60.sample\"}, $CASE}' > c60.json; $RB run --case c60.json"
+awk '/^particles/{print "particles 100000000000000"; next} {print}' v1.sample >counthuge.sample
+row sample_count_huge 4-reader 2 "counthuge.sample|100000000000000" "-" "echo '{\"sample\": {\"file\": \"counthuge.sample\"}, $CASE}' > ch.json; $RB run --case ch.json"
+
+# ---- class 5: unknown keys
+echo "{\"sample\": {\"file\": \"s.sample\", \"fiel\": \"x\"}, $CASE}" >k_sample.json
+row run_unknown_sample_key 5-key 2 "sample|'fiel'|file" "-" "$RB run --case k_sample.json"
+echo "{\"sample\": {\"file\": \"s.sample\"}, $CASE, \"output\": {\"curve_cvs\": \"k.csv\"}}" >k_output.json
+row run_unknown_output_key 5-key 2 "output|'curve_cvs'|curve_csv" "-" "$RB run --case k_output.json"
+echo "{\"lammps_data\": {\"file\": \"atoms150.data\", \"dimm\": 2}, $CASE}" >k_lammps.json
+row run_unknown_lammps_key 5-key 2 "lammps_data|'dimm'|dim" "-" "$RB run --case k_lammps.json"
+mk p_key.json <<<"$("$RB" sweep --print-preset tiny | sed 's/"seed": 1/"seed": 1, "sede": 2/')"
+row sweep_unknown_preset_key 5-key 2 "'sede'|seed" "pk/plan.json" "$RB sweep --preset p_key.json --out pk --quiet"
+
+# ---- class 6: messages that name the field or the file
+echo "{\"sample\": {\"file\": \"s.sample\"}, $CASE, \"output\": {\"curve_csv\": 5}}" >t_output.json
+row run_output_type 6-message 2 "curve_csv|5|string" "-" "$RB run --case t_output.json"
+echo "{\"sample\": {\"file\": 7}, $CASE}" >t_sample.json
+row run_sample_type 6-message 2 "file|7|string" "-" "$RB run --case t_sample.json"
+echo "{\"lammps_data\": {\"file\": \"atoms150.data\", \"dim\": 2.5}, $CASE}" >t_ldim.json
+row run_lammps_dim_type 6-message 2 "dim|2.5" "-" "$RB run --case t_ldim.json"
+echo "{\"case\": {\"inertial_number\": 0.01" >t_trunc.json
+row run_case_not_json 6-message 2 "t_trunc.json|JSON" "-" "$RB run --case t_trunc.json"
+row run_case_missing 6-message 2 "nope.json" "-" "$RB run --case nope.json"
+printf '{"preset": "tiny"' >p_trunc.json
+row sweep_preset_not_json 6-message 2 "p_trunc.json|JSON" "-" "$RB sweep --preset p_trunc.json --out pt --quiet"
+row bench_race_threads 6-message cli "--threads|1,x" "bench_t/report.md" "$RB bench --quick --race --threads 1,x --bench-exe /bin/true --out bench_t"
+row bench_race_threads_zero 6-message cli "--threads|0" "bench_t0/report.md" "$RB bench --quick --race --threads 0 --bench-exe /bin/true --out bench_t0"
+row bench_exe_missing 6-message nz "/no/such/bench" "bench_e/report.md" "$RB bench --quick --bench-exe /no/such/bench --out bench_e"
+row verify_unknown_law 6-message cli "no_such_law" "-" "$RB verify --law no_such_law --out vx"
+row laws_unknown 6-message nz "no_such_law" "-" "$RB laws no_such_law"
+
+# ---- class 8: a folder in use. A slow sweep (the tiny preset to strain 1.2, some 20 s) holds
+# its folder; a second sweep and a merge into it are refused; then it is killed (SIGKILL: the
+# kernel drops its lock, as it does for any process that ends) and the folder is free again.
+"$RB" sweep --print-preset tiny | sed 's/"strain_max": [0-9.e+-]*/"strain_max": 1.2/' >slow.json
+"$RB" sweep --preset slow.json --out busy --quiet >busy.log 2>&1 &
+first=$!
+for _ in $(seq 1 300); do [[ -f busy/plan.json ]] && break; sleep 0.1; done
+mkdir -p m_src && cp busy/plan.json m_src/
+row sweep_folder_in_use 8-lock 2 "busy|in use" "-" "$RB sweep --preset slow.json --out busy --quiet --resume"
+row merge_into_folder_in_use 8-lock 2 "busy|in use" "-" "$RB merge --preset slow.json --out busy m_src"
+if ! kill -0 $first 2>/dev/null; then
+  echo "fixture: the slow sweep into busy/ ended before the in-use rows ran (they prove nothing):"
+  cat busy.log
+  exit 1
+fi
+kill -KILL $first
+wait $first 2>/dev/null
+
+# ---- classes 6 and 9 on a finished tiny sweep
+if ! "$RB" sweep --preset tiny --out sw --quiet >sweep.log 2>&1; then
+  echo "fixture: the tiny sweep into sw failed:"
+  cat sweep.log
+  exit 1
+fi
+row merge_disk_full 2-write 2 "cannot write|full_merge" "full_merge/cases/*/result.json" "$FULL $RB merge --preset tiny --out full_merge sw"
+row report_unknown_preset 6-message nz "no_such_preset" "rep/report.md" "$RB report --preset no_such_preset --out rep"
+printf 'no_such_case\n' >cases.txt
+row sweep_cases_unknown 6-message nz "no_such_case|cases.txt" "-" "$RB sweep --preset tiny --cases cases.txt --out sc --quiet"
+row sweep_shard_bad 6-message nz "--shard|9/2" "-" "$RB sweep --preset tiny --shard 9/2 --out sh --quiet"
+case0=$(ls -d sw/cases/*/ | head -1)
+cp -r sw sw_trunc
+res0="sw_trunc/cases/$(basename "$case0")/result.json"
+head -c 40 "$res0" >"$res0.cut" && mv "$res0.cut" "$res0"
+row sweep_resume_truncated 6-message 2 "$(basename "$case0")/result.json" "-" "$RB sweep --preset tiny --out sw_trunc --resume --quiet"
+cp -r sw sw_failed
+resf="sw_failed/cases/$(basename "$case0")/result.json"
+sed -i 's/"status": "[a-z_]*"/"status": "failed"/' "$resf"
+row sweep_resume_failed_stays 9-failed 0 "stay failed|--retry-failed" "-" "$RB sweep --preset tiny --out sw_failed --resume"
+row sweep_retry_failed 9-failed 0 "1 computed|now not failed" "-" "$RB sweep --preset tiny --out sw_failed --resume --retry-failed && ! grep -q '\"status\": \"failed\"' $resf && echo 'now not failed'"
+
+echo
+printf 'tried %d  clear %d  unclear %d  crash %d  silent %d\n' "${count[tried]}" "${count[clear]}" "${count[unclear]}" \
+  "${count[crash]}" "${count[silent]}"
+if ((${#fails[@]})); then
+  echo
+  echo "rows not clear:"
+  printf '  %s\n' "${fails[@]}"
+fi
+[[ $TALLY == --tally ]] && exit 0
+((${#fails[@]} == 0))
