@@ -178,10 +178,10 @@ row bench_exe_missing 6-message nz "/no/such/bench" "bench_e/report.md" "$RB ben
 row verify_unknown_law 6-message cli "no_such_law" "-" "$RB verify --law no_such_law --out vx"
 row laws_unknown 6-message nz "no_such_law" "-" "$RB laws no_such_law"
 
-# ---- class 8: a folder in use. A slow sweep (the tiny preset to strain 1.2, some 20 s) holds
+# ---- class 8: a folder in use. A slow sweep (the tiny preset to strain 6, some 15 s) holds
 # its folder; a second sweep and a merge into it are refused; then it is killed (SIGKILL: the
 # kernel drops its lock, as it does for any process that ends) and the folder is free again.
-"$RB" sweep --print-preset tiny | sed 's/"strain_max": [0-9.e+-]*/"strain_max": 1.2/' >slow.json
+"$RB" sweep --print-preset tiny | sed 's/"strain_max": [0-9.e+-]*/"strain_max": 6/' >slow.json
 "$RB" sweep --preset slow.json --out busy --quiet >busy.log 2>&1 &
 first=$!
 for _ in $(seq 1 300); do [[ -f busy/plan.json ]] && break; sleep 0.1; done
@@ -191,10 +191,11 @@ row merge_into_folder_in_use 8-lock 2 "busy|in use" "-" "$RB merge --preset slow
 if ! kill -0 $first 2>/dev/null; then
   echo "fixture: the slow sweep into busy/ ended before the in-use rows ran (they prove nothing):"
   cat busy.log
-  exit 1
+  [[ $TALLY == --tally ]] || exit 1
+else
+  kill -KILL $first
+  wait $first 2>/dev/null
 fi
-kill -KILL $first
-wait $first 2>/dev/null
 
 # ---- classes 6 and 9 on a finished tiny sweep
 if ! "$RB" sweep --preset tiny --out sw --quiet >sweep.log 2>&1; then
@@ -212,10 +213,31 @@ cp -r sw sw_trunc
 res0="sw_trunc/cases/$(basename "$case0")/result.json"
 head -c 40 "$res0" >"$res0.cut" && mv "$res0.cut" "$res0"
 row sweep_resume_truncated 6-message 2 "$(basename "$case0")/result.json" "-" "$RB sweep --preset tiny --out sw_trunc --resume --quiet"
+# class 1: a result.json or a curve.csv changed after the run (the checksums say so)
+cp -r sw sw_changed
+resc="sw_changed/cases/$(basename "$case0")/result.json"
+sed -i 's/"steps": \([0-9]\)/"steps": 9\1/' "$resc"
+row sweep_result_changed 1-checksum 2 "$resc|corrupt" "-" "$RB sweep --preset tiny --out sw_changed --resume --quiet"
+cp -r sw sw_curve
+curvec="sw_curve/cases/$(basename "$case0")/curve.csv"
+sed -i '3s/$/1/' "$curvec"
+row sweep_curve_changed 1-checksum 2 "$curvec|corrupt" "-" "$RB sweep --preset tiny --out sw_curve --tables-only"
+
+# class 9: a case that failed (its sample file was corrupt), then its cause removed: under
+# --resume it stays failed and the sweep says so; --retry-failed computes it again
 cp -r sw sw_failed
 resf="sw_failed/cases/$(basename "$case0")/result.json"
-sed -i 's/"status": "[a-z_]*"/"status": "failed"/' "$resf"
-row sweep_resume_failed_stays 9-failed 0 "stay failed|--retry-failed" "-" "$RB sweep --preset tiny --out sw_failed --resume"
+mkdir -p keep && cp sw_failed/samples/*.sample keep/
+for f in sw_failed/samples/*.sample; do sed -i '14s/$/1/' "$f"; done
+rm "$resf"
+"$RB" sweep --preset tiny --out sw_failed --resume --quiet >failed_run.log 2>&1
+if ! grep -q '"status": "failed"' "$resf"; then
+  echo "fixture: a case with a corrupt sample file did not fail:"
+  cat failed_run.log "$resf"
+  [[ $TALLY == --tally ]] || exit 1
+fi
+cp keep/*.sample sw_failed/samples/
+row sweep_resume_failed_stays 9-failed 0 "stay failed|--retry-failed|corrupt" "-" "$RB sweep --preset tiny --out sw_failed --resume"
 row sweep_retry_failed 9-failed 0 "1 computed|now not failed" "-" "$RB sweep --preset tiny --out sw_failed --resume --retry-failed && ! grep -q '\"status\": \"failed\"' $resf && echo 'now not failed'"
 
 echo

@@ -14,8 +14,11 @@ namespace rollbench::assemblies {
 
 namespace {
 
-constexpr double kPrepBytesPerParticle3D = 2000;
-constexpr double kPrepBytesPerParticle2D = 1000;
+// Peak RSS slope of `rollbench run` (preparation, then a short shear; dense packings, 1 thread),
+// measured between n = 2000 and 8000 (3D) and 4000 and 16000 (2D): 1.24 kB and 0.94 kB per
+// particle; the estimate adds 20 % and rounds up.
+constexpr double kPrepBytesPerParticle3D = 1500;
+constexpr double kPrepBytesPerParticle2D = 1200;
 
 // Uniform in [0, 1) from the top 53 bits of mt19937_64 (whose output sequence the standard fixes),
 // so that a seed gives the same sample with any standard library.
@@ -197,8 +200,7 @@ Sample compress(const Model& model, Sample s, const PrepConfig& cfg, const std::
 
 namespace {
 // The memory a run on n particles needs, refused up front when this machine cannot hold it
-// (physical memory, or RLIMIT_AS if lower). Bytes per particle: measured peak RSS of `rollbench
-// run` preparing 3D and 2D samples (docs: assemblies/README.md, "Memory"), rounded up.
+// (physical memory, or RLIMIT_AS if lower), at the bytes per particle above.
 void check_memory(const PrepConfig& cfg) {
   const double per_particle = cfg.dim == 3 ? kPrepBytesPerParticle3D : kPrepBytesPerParticle2D;
   const double need = per_particle * static_cast<double>(cfg.n);

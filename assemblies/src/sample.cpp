@@ -180,11 +180,11 @@ Sample Sample::load(const std::string& path) {
     const auto at = text.rfind("\nchecksum ");
     if (at == std::string::npos)
       throw InputError("sample file '" + path + "' has no 'checksum' line (truncated or corrupt); prepare the sample again");
-    std::istringstream cs(text.substr(at + 1));
-    std::string key, hex, tail;
-    cs >> key >> hex >> tail;
+    // the file ends with exactly "checksum <16 hex digits>\nend\n"
+    const std::string tail = text.substr(at + 1);
+    const std::string hex = tail.size() == 9 + 16 + 5 ? tail.substr(9, 16) : tail.substr(9, tail.find('\n', 9) - 9);
     const std::string want = checksum_hex(fnv1a64(std::string_view(text).substr(0, at + 1)));
-    if (hex != want || tail != "end")
+    if (tail != "checksum " + want + "\nend\n")
       throw InputError("sample file '" + path + "' is corrupt: its checksum is '" + hex + "', its contents give '" + want +
                        "' (a changed or truncated file); prepare the sample again");
   }

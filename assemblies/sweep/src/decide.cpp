@@ -219,7 +219,8 @@ std::vector<HoldRow> hold_rows(const SweepAnalysis& a, const fs::path& sweep_dir
     if (!c.spec.hold || c.status == CaseStatus::missing || c.status == CaseStatus::failed || !a.steady[i].servo_ok) continue;
     const fs::path f = case_dir(sweep_dir, c.spec) / "hold.csv";
     if (!fs::exists(f)) continue;
-    const auto h = curve_rows(read_csv(f));
+    const fs::path rf = case_dir(sweep_dir, c.spec) / "result.json";
+    const auto h = curve_rows(parse_csv(read_checked_curve(f, read_result_json(rf), "hold_checksum", rf), f.string()));
     if (h.size() < 3) continue;
     const double dtf = c.spec.dt_fraction > 0 ? c.spec.dt_fraction : p.dt_fraction;
     std::size_t k = 0;

@@ -1,6 +1,8 @@
 // rollbench sweep — tidy CSV (see io.hpp).
 #include "rollbench/sweep/io.hpp"
 
+#include "rollbench/util/checksum.hpp"
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -56,7 +58,38 @@ nlohmann::json read_result_json(const fs::path& path) {
   for (const char* k : {"steps", "n_particles"})
     if (!j.contains(k) || !j.at(k).is_number_integer() || j.at(k).get<long long>() < 0) throw bad(k, "a whole number >= 0");
   if (j.contains("fast_path") && !j.at("fast_path").is_boolean()) throw bad("fast_path", "true or false");
+  if (!(j.at("wall_seconds").get<double>() >= 0)) throw bad("wall_seconds", "a number >= 0");
+  if (j.contains("checksum")) {
+    if (!j.at("checksum").is_string()) throw bad("checksum", "16 hex digits");
+    const std::string want = result_checksum(j);
+    if (j.at("checksum").get<std::string>() != want)
+      throw std::runtime_error("case result '" + path.string() + "' is corrupt: its checksum is " + j.at("checksum").dump() +
+                               ", its contents give \"" + want + "\" (a changed file); delete its case folder '" +
+                               path.parent_path().string() + "' and resume the sweep to compute the case again");
+  }
   return j;
+}
+
+std::string result_checksum(const nlohmann::json& result) {
+  nlohmann::json j = result;
+  j.erase("checksum");
+  j.erase("wall_seconds");  // the measured cost of the run, not a result: so the checksum, like
+                            // everything else in result.json, depends only on (plan, case, sample)
+  return checksum_hex(fnv1a64(j.dump()));
+}
+
+std::string read_checked_curve(const fs::path& curve, const nlohmann::json& result, const char* key,
+                               const fs::path& result_file) {
+  const std::string text = read_file(curve);
+  if (result.contains(key)) {
+    const std::string want = checksum_hex(fnv1a64(text));
+    if (!result.at(key).is_string() || result.at(key).get<std::string>() != want)
+      throw std::runtime_error("case curve '" + curve.string() + "' is corrupt: its bytes give checksum \"" + want + "\", '" +
+                               result_file.string() + "' says " + result.at(key).dump() +
+                               " (a changed or truncated file); delete the case folder '" + curve.parent_path().string() +
+                               "' and resume the sweep to compute the case again");
+  }
+  return text;
 }
 
 FolderLock::FolderLock(const fs::path& dir) {

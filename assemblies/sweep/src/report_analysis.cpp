@@ -30,7 +30,8 @@ SweepAnalysis analyse_sweep(const Preset& p, const fs::path& dir) {
       d.steps = j.at("steps").get<long long>();
       d.n_particles = j.at("n_particles").get<int>();
       if (j.contains("fast_path")) d.fast_path = j.at("fast_path").get<bool>() ? 1 : 0;
-      d.curve = curve_rows(read_csv(case_dir(dir, c) / "curve.csv"));
+      const fs::path cf = case_dir(dir, c) / "curve.csv";
+      d.curve = curve_rows(parse_csv(read_checked_curve(cf, j, "curve_checksum", f), cf.string()));
     }
     a.cases.push_back(std::move(d));
   }

@@ -2,6 +2,7 @@
 #include "rollbench/sweep/runner.hpp"
 
 #include "rollbench/assemblies/fields.hpp"
+#include "rollbench/util/checksum.hpp"
 #include "rollbench/util/progress.hpp"
 
 #include <unistd.h>
@@ -326,8 +327,10 @@ SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& back
         out.curve.resize(k);
         break;
       }
-    write_file_atomic(dir / "curve.csv", curve_table(out.curve).to_string());
-    if (!out.hold.empty()) write_file_atomic(dir / "hold.csv", curve_table(out.hold).to_string());
+    const std::string curve_text = curve_table(out.curve).to_string();
+    const std::string hold_text = out.hold.empty() ? std::string() : curve_table(out.hold).to_string();
+    write_file_atomic(dir / "curve.csv", curve_text);
+    if (!out.hold.empty()) write_file_atomic(dir / "hold.csv", hold_text);
     nlohmann::ordered_json j;
     j["case"] = c.id();
     j["model"] = c.model;
@@ -353,6 +356,10 @@ SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& back
     j["packing"] = c.packing;
     j["dt_fraction"] = c.dt_fraction > 0 ? c.dt_fraction : p.dt_fraction;
     j["snapshot"] = fs::exists(dir / "snapshot.dump") ? "snapshot.dump" : "";
+    // the checksums: of the curve files, then of result.json itself (io.hpp result_checksum)
+    j["curve_checksum"] = checksum_hex(fnv1a64(curve_text));
+    if (!out.hold.empty()) j["hold_checksum"] = checksum_hex(fnv1a64(hold_text));
+    j["checksum"] = result_checksum(nlohmann::json::parse(j.dump()));
     // result.json last: from here on the case is finished
     write_file_atomic(dir / "result.json", j.dump(2) + "\n");
     progress.finished(slot, c, to_string(out.status), out.wall_seconds);

@@ -223,7 +223,10 @@ MergeSummary merge_shards(const Preset& p, const fs::path& out, const std::vecto
   // 2. the output: absent, empty, or a sweep folder (not a shard) of the same plan
   if (fs::exists(out) && !fs::is_directory(out))
     throw std::invalid_argument("merge: output '" + out.string() + "' exists and is not a folder");
-  const FolderLock lock(out);  // one process per sweep folder (a running sweep or merge into it is refused)
+  // one process per sweep folder: a running sweep or merge into `out` is refused (a new `out` is
+  // locked when it is created, in step 4: a refused merge leaves no folder behind)
+  std::optional<FolderLock> lock;
+  if (fs::exists(out)) lock.emplace(out);
   bool out_has_plan = false;
   if (fs::exists(out)) {
     if (!fs::is_directory(out)) throw std::invalid_argument("merge: output '" + out.string() + "' exists and is not a folder");
@@ -314,7 +317,7 @@ MergeSummary merge_shards(const Preset& p, const fs::path& out, const std::vecto
   }
 
   // 4. copy: plan.json first, then samples, then each case with its result.json last
-  fs::create_directories(out);
+  if (!lock) lock.emplace(out);  // creates it
   if (!out_has_plan) write_file_atomic(out / "plan.json", plan);
   for (const auto& c : sample_copies) {
     fs::create_directories(c.to.parent_path());

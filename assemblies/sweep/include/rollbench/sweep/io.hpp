@@ -37,8 +37,21 @@ nlohmann::json read_json_file(const fs::path& path);
 
 // A case's result.json, parsed and checked: "status", "message" strings, "wall_seconds" a
 // number, "steps", "n_particles" whole numbers; a missing or mistyped key is a
-// std::runtime_error naming the file, the key, its value and what is allowed.
+// std::runtime_error naming the file, the key, its value and what is allowed. A result.json
+// that carries "checksum" (every one this rollbench writes; results written before it carry
+// none) must match result_checksum, else it is refused as corrupt.
 nlohmann::json read_result_json(const fs::path& path);
+
+// The checksum of a result.json: FNV-1a 64 (rollbench/util/checksum.hpp) of its compact JSON
+// text with the keys sorted and without "checksum" and "wall_seconds" (the run's measured cost,
+// which depends on the machine: merges and shard comparisons ignore it), as 16 hex digits.
+std::string result_checksum(const nlohmann::json& result);
+
+// The text of a case's curve file (curve.csv, hold.csv), checked against the result's
+// "<key>" checksum (curve_checksum, hold_checksum) when the result carries one; a mismatch is
+// a std::runtime_error naming both files.
+std::string read_checked_curve(const fs::path& curve, const nlohmann::json& result, const char* key,
+                               const fs::path& result_file);
 
 // An exclusive lock on a sweep folder for the lifetime of the object: flock(2) on the folder
 // itself, so there is no lock file to leave behind and the kernel releases the lock when the
