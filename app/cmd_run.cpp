@@ -2,8 +2,14 @@
 // a LAMMPS data conversion. Prints throughput (particle-steps/s, ns/contact), mean Z and stress.
 // --csv writes the curve rows with the columns of CurveRow::fields() (the sweep's curve names:
 // gamma, tau_over_p, solid_fraction, spin_over_vorticity, …), --units their units.csv.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -47,6 +53,38 @@ void check_section(const json& j, const std::string& name, const std::vector<std
     }
   }
 }
+
+// One `rollbench run` at a time per snapshot or checkpoint file (two runs appending to one dump
+// interleave their frames): an flock(2) on "<path>.lock", held for the run, the file removed at
+// the end. The kernel drops the lock when the process ends, even killed, so a lock file left by
+// a killed run does not block the next one.
+class RunFileLock {
+ public:
+  RunFileLock(const std::string& path, const char* field) : lock_(path + ".lock") {
+    fd_ = ::open(lock_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0)
+      throw std::runtime_error("cannot create lock file '" + lock_ + "' for case '" + field + "' = '" + path + "': " +
+                               std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      fd_ = -1;
+      throw ra::InputError("case '" + std::string(field) + "' = '" + path + "' is in use by another rollbench run (lock '" +
+                           lock_ + "'); wait until it ends, or give this run another " + field);
+    }
+  }
+  ~RunFileLock() {
+    if (fd_ >= 0) {
+      ::unlink(lock_.c_str());
+      ::close(fd_);
+    }
+  }
+  RunFileLock(const RunFileLock&) = delete;
+  RunFileLock& operator=(const RunFileLock&) = delete;
+
+ private:
+  std::string lock_;
+  int fd_ = -1;
+};
 
 ra::Sample obtain_sample(const json& j, const RunOptions& o) {
   if (!o.read_lammps.empty()) return ra::read_lammps_data(o.read_lammps, o.dim, ra::boundary_from_string(o.boundary));
@@ -123,6 +161,9 @@ void run(const RunOptions& o) {
     return;
   }
   if (o.threads > 0) cfg->threads = o.threads;
+  std::optional<RunFileLock> snapshot_lock, checkpoint_lock;
+  if (cfg->snapshot_interval > 0) snapshot_lock.emplace(cfg->snapshot_path, "snapshot_path");
+  if (!cfg->checkpoint_path.empty()) checkpoint_lock.emplace(cfg->checkpoint_path, "checkpoint_path");
   ra::CaseObserver obs;
   StatusLine line;  // in place on a terminal, a line per report in a log
   obs.progress = [&](const ra::CaseProgress& p) {

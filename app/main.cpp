@@ -1,4 +1,5 @@
 // rollbench — verification and benchmark harness for rolling-resistance contact laws in DEM.
+#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -32,6 +33,14 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "rollbench: " << e.what() << "\n";
+    return 2;
+  }
+  // what the command printed (tables, JSON, scripts) reached its destination, or the run fails:
+  // a full disk under `rollbench laws --json > laws.json` is an error, not a short file and exit 0
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::cerr << "rollbench: cannot write to standard output (disk full, or a closed pipe?): what was printed is "
+                 "incomplete\n";
     return 2;
   }
   return 0;

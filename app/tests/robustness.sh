@@ -100,6 +100,8 @@ row run_lammps_disk_full 2-write 2 "full.data|cannot write" "full.data|full.data
 with_case '"inertial_number": 0.01, "strain_end": 0.01, "output_interval": 0.01, "snapshot_interval": 0.005, "snapshot_path": "full_snap.dump"' >snap.json
 row run_snapshot_disk_full 2-write 2 "full_snap.dump" "full_res2.json" \
   "$FULL $RB run --case snap.json --json full_res2.json"
+row laws_stdout_full 2-write 2 "standard output" "-" "$RB laws --json > /dev/full"
+row list_cases_stdout_full 2-write 2 "standard output" "-" "$RB sweep --preset tiny --list-cases > /dev/full"
 row sweep_disk_full 2-write 2 "plan.json|cannot write" "full_sweep/plan.json" \
   "$FULL $RB sweep --preset tiny --out full_sweep --quiet"
 row verify_disk_full 2-write 2 "cannot write|verdicts" "full_verify/verdicts.json" \
@@ -191,6 +193,21 @@ row merge_into_folder_in_use 8-lock 2 "busy|in use" "-" "$RB merge --preset slow
 if ! kill -0 $first 2>/dev/null; then
   echo "fixture: the slow sweep into busy/ ended before the in-use rows ran (they prove nothing):"
   cat busy.log
+  [[ $TALLY == --tally ]] || exit 1
+else
+  kill -KILL $first
+  wait $first 2>/dev/null
+fi
+
+# two runs appending to one snapshot file: the second is refused while the first runs
+with_case '"inertial_number": 0.01, "strain_end": 20, "output_interval": 1, "snapshot_interval": 1, "snapshot_path": "busy_snap.dump"' >busy_run.json
+"$RB" run --case busy_run.json >busy_run.log 2>&1 &
+first=$!
+for _ in $(seq 1 300); do [[ -f busy_snap.dump.lock ]] && break; sleep 0.1; done
+row run_snapshot_in_use 8-lock 2 "busy_snap.dump|in use|snapshot_path" "-" "$RB run --case busy_run.json"
+if ! kill -0 $first 2>/dev/null; then
+  echo "fixture: the long run into busy_snap.dump ended before the in-use row ran (it proves nothing):"
+  cat busy_run.log
   [[ $TALLY == --tally ]] || exit 1
 else
   kill -KILL $first
