@@ -69,7 +69,7 @@ void add_report_command(CLI::App& app) {
   static int jobs = 0;
   cmd->add_option("--out", out, "report folder (default report/)");
   cmd->add_option("--preset", preset, "sweep preset (default quick)");
-  cmd->add_option("--jobs", jobs, "sweep cases run concurrently (default 2)");
+  cmd->add_option("--jobs", jobs, "sweep cases run concurrently (default 2)")->check(CLI::Range(1, 1024));
   cmd->add_flag("--resume", resume, "reuse the finished cases of an interrupted report run in the same folder");
   cmd->add_flag("--no-battery", no_battery, "skip the battery (its verdict columns read n/a)");
   cmd->add_flag("--quiet", quiet, "no progress lines");

@@ -104,6 +104,7 @@ row laws_stdout_full 2-write 2 "standard output" "-" "$RB laws --json > /dev/ful
 row list_cases_stdout_full 2-write 2 "standard output" "-" "$RB sweep --preset tiny --list-cases > /dev/full"
 row sweep_disk_full 2-write 2 "plan.json|cannot write" "full_sweep/plan.json" \
   "$FULL $RB sweep --preset tiny --out full_sweep --quiet"
+row report_disk_full 2-write 2 "cannot write|full_rep" "full_rep/report.md" "$FULL $RB report --preset tiny --out full_rep"
 row verify_disk_full 2-write 2 "cannot write|verdicts" "full_verify/verdicts.json" \
   "$FULL $RB verify --law luding_spring --protocol hysteresis --out full_verify"
 
@@ -122,6 +123,7 @@ with_case '"inertial_number": 0.01, "strain_end": 0.01, "output_interval": 0.01,
 row run_dt_steps 3-count 2 "'dt'|steps|1e-300" "dt.json" "$RB run --case dt_tiny.json --json dt.json"
 row sweep_jobs_negative 3-number cli "--jobs|-3" "jobs_sweep/plan.json" "$RB sweep --preset tiny --jobs -3 --out jobs_sweep --quiet"
 row sweep_emit_slurm_zero 3-number nz "--emit-slurm|0" "-" "$RB sweep --preset tiny --emit-slurm 0 --out slurm_x"
+row report_jobs_negative 3-number cli "--jobs|-3" "rj/report.md" "$RB report --preset tiny --jobs -3 --no-battery --out rj"
 row bench_pairs_zero 3-number cli "--pairs|0" "-" "$RB bench --pairs 0 --out bench_x"
 echo "{\"prepare\": {\"dim\": 3, \"n\": 1000000000, \"r_min\": 0.001, \"r_max\": 0.001, \"density\": 2500, \"pressure\": 1, $MODEL}}" >n_huge.json
 row run_n_memory 3-count 2 "'n' = 1e+09|memory|GB" "-" "ulimit -v 8000000; $RB run --case n_huge.json"
@@ -161,6 +163,7 @@ echo "{\"lammps_data\": {\"file\": \"atoms150.data\", \"dimm\": 2}, $CASE}" >k_l
 row run_unknown_lammps_key 5-key 2 "lammps_data|'dimm'|dim" "-" "$RB run --case k_lammps.json"
 mk p_key.json <<<"$("$RB" sweep --print-preset tiny | sed 's/"seed": 1/"seed": 1, "sede": 2/')"
 row sweep_unknown_preset_key 5-key 2 "'sede'|seed" "pk/plan.json" "$RB sweep --preset p_key.json --out pk --quiet"
+row report_unknown_preset_key 5-key 2 "'sede'|seed" "rk/report.md" "$RB report --preset p_key.json --no-battery --out rk"
 
 # ---- class 6: messages that name the field or the file
 echo "{\"sample\": {\"file\": \"s.sample\"}, $CASE, \"output\": {\"curve_csv\": 5}}" >t_output.json
@@ -220,6 +223,8 @@ if ! "$RB" sweep --preset tiny --out sw --quiet >sweep.log 2>&1; then
   cat sweep.log
   exit 1
 fi
+row merge_unknown_preset_key 5-key 2 "'sede'|seed" "mk/plan.json" "$RB merge --preset p_key.json --out mk sw"
+row merge_preset_not_json 6-message 2 "p_trunc.json|JSON" "mt/plan.json" "$RB merge --preset p_trunc.json --out mt sw"
 row merge_disk_full 2-write 2 "cannot write|full_merge" "full_merge/cases/*/result.json" "$FULL $RB merge --preset tiny --out full_merge sw"
 row report_unknown_preset 6-message nz "no_such_preset" "rep/report.md" "$RB report --preset no_such_preset --out rep"
 printf 'no_such_case\n' >cases.txt
