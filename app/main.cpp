@@ -1,6 +1,9 @@
 // rollbench — verification and benchmark harness for rolling-resistance contact laws in DEM.
+#include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 
@@ -18,8 +21,26 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const std::bad_alloc&) {
+    // every size a command reads is checked before it allocates (particles against memory, file
+    // counts against file sizes); this is the fallback for what is not
+    std::cerr << "rollbench: out of memory: the request does not fit the memory this process may use "
+                 "(see the command's size inputs: n, particles, the preset's n_particles)\n";
+    return 2;
+  } catch (const nlohmann::json::exception& e) {
+    // a JSON read that no field check caught: the JSON library's own message
+    std::cerr << "rollbench: unexpected JSON content (" << e.what() << ")\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "rollbench: " << e.what() << "\n";
+    return 2;
+  }
+  // what the command printed (tables, JSON, scripts) reached its destination, or the run fails:
+  // a full disk under `rollbench laws --json > laws.json` is an error, not a short file and exit 0
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::cerr << "rollbench: cannot write to standard output (disk full, or a closed pipe?): what was printed is "
+                 "incomplete\n";
     return 2;
   }
   return 0;

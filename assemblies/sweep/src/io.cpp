@@ -1,6 +1,15 @@
 // rollbench sweep — tidy CSV (see io.hpp).
 #include "rollbench/sweep/io.hpp"
 
+#include "rollbench/util/checksum.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +25,92 @@ std::string read_file(const fs::path& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+nlohmann::json read_json_file(const fs::path& path) {
+  const std::string text = read_file(path);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("'" + path.string() + "' is not valid JSON (" + std::to_string(text.size()) +
+                             " bytes; truncated or corrupt: " + e.what() + ")");
+  }
+}
+
+nlohmann::json read_result_json(const fs::path& path) {
+  nlohmann::json j;
+  try {
+    j = read_json_file(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + "; delete its case folder '" + path.parent_path().string() +
+                             "' and resume the sweep to compute the case again");
+  }
+  const auto bad = [&](const char* key, const char* allowed) {
+    return std::runtime_error("case result '" + path.string() + "': '" + key + "' = " +
+                              (j.is_object() && j.contains(key) ? j.at(key).dump() : std::string("(missing)")) +
+                              " is not allowed; allowed " + allowed + "; delete its case folder '" +
+                              path.parent_path().string() + "' and resume the sweep to compute the case again");
+  };
+  if (!j.is_object()) throw bad("status", "a JSON object with the case's result");
+  for (const char* k : {"status", "message"})
+    if (!j.contains(k) || !j.at(k).is_string()) throw bad(k, "a string");
+  if (!j.contains("wall_seconds") || !j.at("wall_seconds").is_number()) throw bad("wall_seconds", "a number");
+  for (const char* k : {"steps", "n_particles"})
+    if (!j.contains(k) || !j.at(k).is_number_integer() || j.at(k).get<long long>() < 0) throw bad(k, "a whole number >= 0");
+  if (j.contains("fast_path") && !j.at("fast_path").is_boolean()) throw bad("fast_path", "true or false");
+  if (!(j.at("wall_seconds").get<double>() >= 0)) throw bad("wall_seconds", "a number >= 0");
+  if (j.contains("checksum")) {
+    if (!j.at("checksum").is_string()) throw bad("checksum", "16 hex digits");
+    const std::string want = result_checksum(j);
+    if (j.at("checksum").get<std::string>() != want)
+      throw std::runtime_error("case result '" + path.string() + "' is corrupt: its checksum is " + j.at("checksum").dump() +
+                               ", its contents give \"" + want + "\" (a changed file); delete its case folder '" +
+                               path.parent_path().string() + "' and resume the sweep to compute the case again");
+  }
+  return j;
+}
+
+std::string result_checksum(const nlohmann::json& result) {
+  nlohmann::json j = result;
+  j.erase("checksum");
+  j.erase("wall_seconds");  // the measured cost of the run, not a result: so the checksum, like
+                            // everything else in result.json, depends only on (plan, case, sample)
+  return checksum_hex(fnv1a64(j.dump()));
+}
+
+std::string read_checked_curve(const fs::path& curve, const nlohmann::json& result, const char* key,
+                               const fs::path& result_file) {
+  const std::string text = read_file(curve);
+  if (result.contains(key)) {
+    const std::string want = checksum_hex(fnv1a64(text));
+    if (!result.at(key).is_string() || result.at(key).get<std::string>() != want)
+      throw std::runtime_error("case curve '" + curve.string() + "' is corrupt: its bytes give checksum \"" + want + "\", '" +
+                               result_file.string() + "' says " + result.at(key).dump() +
+                               " (a changed or truncated file); delete the case folder '" + curve.parent_path().string() +
+                               "' and resume the sweep to compute the case again");
+  }
+  return text;
+}
+
+FolderLock::FolderLock(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create folder '" + dir.string() + "': " + ec.message());
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) throw std::runtime_error("cannot open folder '" + dir.string() + "' to lock it: " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK)
+      throw std::runtime_error("folder '" + dir.string() + "' is in use by another rollbench process (a sweep or a merge "
+                               "writing into it); wait until it ends, or choose another --out");
+    throw std::runtime_error("cannot lock folder '" + dir.string() + "': " + std::strerror(err));
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the flock
 }
 
 void CsvTable::add(std::vector<std::string> row) {

@@ -23,14 +23,15 @@ SweepAnalysis analyse_sweep(const Preset& p, const fs::path& dir) {
       d.status = CaseStatus::missing;
     } else {
       const fs::path f = case_dir(dir, c) / "result.json";
-      const auto j = nlohmann::json::parse(read_file(f));
+      const auto j = read_result_json(f);
       d.status = parse_word<CaseStatus>(j.at("status").get<std::string>(), f.string());
       d.message = j.at("message").get<std::string>();
       d.wall_seconds = j.at("wall_seconds").get<double>();
       d.steps = j.at("steps").get<long long>();
       d.n_particles = j.at("n_particles").get<int>();
       if (j.contains("fast_path")) d.fast_path = j.at("fast_path").get<bool>() ? 1 : 0;
-      d.curve = curve_rows(read_csv(case_dir(dir, c) / "curve.csv"));
+      const fs::path cf = case_dir(dir, c) / "curve.csv";
+      d.curve = curve_rows(parse_csv(read_checked_curve(cf, j, "curve_checksum", f), cf.string()));
     }
     a.cases.push_back(std::move(d));
   }

@@ -127,7 +127,7 @@ void check_selection_record(const fs::path& out, const CaseSelection& s, const s
   std::vector<std::string> recorded_ids;
   bool whole = true;
   if (fs::exists(f)) {
-    const auto j = nlohmann::json::parse(read_file(f));
+    const auto j = read_json_file(f);
     recorded = j.at("selection").get<std::string>();
     recorded_ids = j.at("cases").get<std::vector<std::string>>();
     whole = false;
@@ -167,7 +167,7 @@ std::map<std::string, fs::path> case_files(const fs::path& dir) {
 // result.json without its wall-clock time, the one field that depends on the machine and its
 // load rather than on (plan, case, sample).
 std::string result_without_wall_time(const fs::path& f) {
-  auto j = nlohmann::ordered_json::parse(read_file(f));
+  auto j = read_json_file(f);
   j.erase("wall_seconds");
   return j.dump(2);
 }
@@ -221,6 +221,12 @@ MergeSummary merge_shards(const Preset& p, const fs::path& out, const std::vecto
                                 "); pass the --preset and --models the shards were run with");
 
   // 2. the output: absent, empty, or a sweep folder (not a shard) of the same plan
+  if (fs::exists(out) && !fs::is_directory(out))
+    throw std::invalid_argument("merge: output '" + out.string() + "' exists and is not a folder");
+  // one process per sweep folder: a running sweep or merge into `out` is refused (a new `out` is
+  // locked when it is created, in step 4: a refused merge leaves no folder behind)
+  std::optional<FolderLock> lock;
+  if (fs::exists(out)) lock.emplace(out);
   bool out_has_plan = false;
   if (fs::exists(out)) {
     if (!fs::is_directory(out)) throw std::invalid_argument("merge: output '" + out.string() + "' exists and is not a folder");
@@ -311,7 +317,7 @@ MergeSummary merge_shards(const Preset& p, const fs::path& out, const std::vecto
   }
 
   // 4. copy: plan.json first, then samples, then each case with its result.json last
-  fs::create_directories(out);
+  if (!lock) lock.emplace(out);  // creates it
   if (!out_has_plan) write_file_atomic(out / "plan.json", plan);
   for (const auto& c : sample_copies) {
     fs::create_directories(c.to.parent_path());
