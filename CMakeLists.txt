@@ -20,6 +20,19 @@ if(ROLLBENCH_BUILD_APP AND NOT ROLLBENCH_BUILD_BENCHMARKS)
                       "the benchmark suites); set both ON, or ROLLBENCH_BUILD_APP=OFF")
 endif()
 
+# The sanitizer build (.ci/run builds and runs it after the README's test command):
+# AddressSanitizer and UndefinedBehaviorSanitizer on every target, every finding fatal. The solver
+# is compiled with ROLLBENCH_MINIMAL_FAST_PATH (registry.hpp: one vectorised loop instead of 32,
+# every other law through the per-contact switch, the same numbers), without which its two
+# step-loop files take ~25 min each to compile sanitized; the one-place test (a copy of every
+# consumer) is left out of it. Use with ROLLBENCH_NATIVE=OFF to check the portable build too.
+option(ROLLBENCH_SANITIZE "build with -fsanitize=address,undefined (and ROLLBENCH_MINIMAL_FAST_PATH)" OFF)
+if(ROLLBENCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(ROLLBENCH_MINIMAL_FAST_PATH)
+endif()
+
 # Warnings for the project's own code.
 add_library(rollbench_warnings INTERFACE)
 target_compile_options(rollbench_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
@@ -58,6 +71,6 @@ if(ROLLBENCH_BUILD_TESTS)
   add_subdirectory(docs)
 endif()
 # The one-place test: a test-only law through every consumer (tests/one_place/CMakeLists.txt).
-if(ROLLBENCH_BUILD_TESTS AND ROLLBENCH_BUILD_APP)
+if(ROLLBENCH_BUILD_TESTS AND ROLLBENCH_BUILD_APP AND NOT ROLLBENCH_SANITIZE)
   add_subdirectory(tests/one_place)
 endif()

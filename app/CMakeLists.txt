@@ -19,4 +19,7 @@ if(BUILD_TESTING)
   add_test(NAME cli_robustness
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/robustness.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/robustness_work)
   set_tests_properties(cli_robustness PROPERTIES LABELS "robustness;cli" TIMEOUT 600)
+  if(ROLLBENCH_SANITIZE)
+    set_tests_properties(cli_robustness PROPERTIES ENVIRONMENT "ROLLBENCH_ASAN=1")
+  endif()
 endif()

@@ -138,6 +138,11 @@ void print_json() {
                        {"passive", t->expected.passive == Passivity::always ? "always" : "not_for_unequal_pairs"}};
       j["limit_force"] = to_string(t->limit_force);
     }
+    if (info.kind == LawKind::rolling) {
+      j["engine_counterparts"] = nlohmann::ordered_json::array();
+      for (const auto& c : RollingLaws::engine_counterparts())
+        if (c.law == info.name) j["engine_counterparts"].push_back({{"engine", c.engine}, {"keyword", c.keyword}});
+    }
     j["params"] = nlohmann::ordered_json::array();
     for (const auto& p : params)
       j["params"].push_back({{"name", p.name}, {"unit", p.unit}, {"default", p.default_value}, {"range", p.range}, {"doc", p.doc}});

@@ -79,7 +79,14 @@ void add_report_command(CLI::App& app) {
     // every input checked before any work
     const sweep::Preset p = sweep_preset(preset, {}, jobs);
     auto backend = sweep::make_solver_backend();
-    std::filesystem::create_directories(dir);
+    {
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      if (ec || !std::filesystem::is_directory(dir))
+        throw std::runtime_error("--out '" + dir.string() + "': cannot create the report folder: " +
+                                 (ec ? ec.message() : std::string("a file of that name exists")) +
+                                 "; allowed: a folder that exists or can be created");
+    }
 
     sweep::ReportInputs in;
     in.out = dir;

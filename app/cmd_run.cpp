@@ -99,7 +99,17 @@ ra::Sample obtain_sample(const json& j, const RunOptions& o) {
     std::cerr << "rollbench run: sample " << file << " (reused)\n";
     return ra::Sample::load(file);
   }
-  if (!j.contains("prepare")) throw ra::InputError("case file: no 'sample' file that exists, no 'prepare' and no 'lammps_data'");
+  if (!j.contains("prepare")) {
+    if (o.case_file.empty())
+      throw ra::InputError("rollbench run: nothing to run; give --case FILE (a case file) or --read-lammps-data FILE "
+                           "(or --units FILE)");
+    if (!file.empty())
+      throw ra::InputError("case file '" + o.case_file + "': sample 'file' = '" + file +
+                           "' does not exist, and there is no 'prepare' to make it; allowed: an existing sample "
+                           "file, or a 'prepare' section (the sample is then prepared and saved there)");
+    throw ra::InputError("case file '" + o.case_file +
+                         "': no particles; allowed: a 'sample' file, a 'prepare' section or a 'lammps_data' file");
+  }
   ra::PrepConfig pc = ra::prep_config_from_json(j.at("prepare"));
   if (o.threads > 0) pc.threads = o.threads;
   std::cerr << "rollbench run: preparing " << pc.n << " particles (" << pc.dim << "D, " << ra::to_string(pc.boundary) << ")\n";

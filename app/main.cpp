@@ -1,6 +1,7 @@
 // rollbench — verification and benchmark harness for rolling-resistance contact laws in DEM.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <new>
 #include <nlohmann/json.hpp>
@@ -30,6 +31,12 @@ int main(int argc, char** argv) {
   } catch (const nlohmann::json::exception& e) {
     // a JSON read that no field check caught: the JSON library's own message
     std::cerr << "rollbench: unexpected JSON content (" << e.what() << ")\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // a file-system operation no command-level check caught: the path and the system's reason
+    std::cerr << "rollbench: cannot use '" << e.path1().string() << "'"
+              << (e.path2().empty() ? std::string() : " (and '" + e.path2().string() + "')") << ": "
+              << e.code().message() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "rollbench: " << e.what() << "\n";

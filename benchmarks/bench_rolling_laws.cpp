@@ -56,7 +56,6 @@ const sweep::Preset& preset() {
   return p;
 }
 const sweep::SizeDistribution& psd() { return sweep::psd_of(preset(), "narrow"); }
-double k_n() { return preset().stiffness_level * preset().pressure; }
 
 // The sweep's contact model (sweep::model_spec) with the normal law `normal`.
 asmb::ModelSpec model_spec(const std::string& normal, const std::string& rolling_entry, double mean_radius, double mu) {

@@ -126,7 +126,12 @@ row sweep_emit_slurm_zero 3-number nz "--emit-slurm|0" "-" "$RB sweep --preset t
 row report_jobs_negative 3-number cli "--jobs|-3" "rj/report.md" "$RB report --preset tiny --jobs -3 --no-battery --out rj"
 row bench_pairs_zero 3-number cli "--pairs|0" "-" "$RB bench --pairs 0 --out bench_x"
 echo "{\"prepare\": {\"dim\": 3, \"n\": 1000000000, \"r_min\": 0.001, \"r_max\": 0.001, \"density\": 2500, \"pressure\": 1, $MODEL}}" >n_huge.json
-row run_n_memory 3-count 2 "'n' = 1e+09|memory|GB" "-" "ulimit -v 8000000; $RB run --case n_huge.json"
+# (the address-space limit guards the machine should the estimate fail; AddressSanitizer reserves
+# terabytes of address space at start, so the sanitizer build, ROLLBENCH_ASAN=1, runs without it:
+# the estimate, 1.2 TB for 1e9 spheres, exceeds this machine's memory either way)
+AS_LIMIT='ulimit -v 8000000;'
+[[ ${ROLLBENCH_ASAN:-0} == 1 ]] && AS_LIMIT=''
+row run_n_memory 3-count 2 "'n' = 1e+09|memory|GB" "-" "$AS_LIMIT $RB run --case n_huge.json"
 
 # ---- class 4: readers that trust headers
 # 200 disks of diameter 1 mm on a 20 x 10 grid of pitch 1.5 mm (no overlap), headed '150 atoms'
@@ -182,6 +187,86 @@ row bench_race_threads_zero 6-message cli "--threads|0" "bench_t0/report.md" "$R
 row bench_exe_missing 6-message nz "/no/such/bench" "bench_e/report.md" "$RB bench --quick --bench-exe /no/such/bench --out bench_e"
 row verify_unknown_law 6-message cli "no_such_law" "-" "$RB verify --law no_such_law --out vx"
 row laws_unknown 6-message nz "no_such_law" "-" "$RB laws no_such_law"
+
+# ---- classes 3, 5 and 6 over the fields of a case file: every section, one bad value each
+prep_with() { echo "{\"prepare\": {\"dim\": 2, $1}}"; }
+prep_with '"dim": 4' | sed 's/"dim": 2, //' >f_dim.json
+row run_prep_dim 3-number 2 "'dim' = 4|[2, 3]" "-" "$RB run --case f_dim.json"
+prep_with '"n": -5' >f_nneg.json
+row run_prep_n_negative 3-number 2 "'n' = -5|whole number" "-" "$RB run --case f_nneg.json"
+prep_with '"r_min": 0.002, "r_max": 0.001' >f_rmax.json
+row run_prep_r_max_below_r_min 6-message 2 "'r_max' = 0.001|r_min = 0.002" "-" "$RB run --case f_rmax.json"
+prep_with '"density": 0' >f_rho.json
+row run_prep_density_zero 6-message 2 "'density' = 0|(0, inf)" "-" "$RB run --case f_rho.json"
+prep_with '"pressure": "nan"' >f_ptext.json
+row run_prep_pressure_text 6-message 2 "'pressure'|\"nan\"" "-" "$RB run --case f_ptext.json"
+prep_with '"boundary": "periodic"' >f_bnd.json
+row run_prep_boundary_unknown 6-message 2 "'periodic'|lees_edwards, walls" "-" "$RB run --case f_bnd.json"
+prep_with '"aspect": [1, 2, 3, 4]' >f_aspect.json
+row run_prep_aspect_four 6-message 2 "'aspect'|1 to 3 numbers" "-" "$RB run --case f_aspect.json"
+echo '{"prepare": {"dim": 3, "insertion_volume_fraction": 0.5}}' >f_ivf.json
+row run_prep_insertion_too_dense 6-message 2 "'insertion_volume_fraction' = 0.5|0.38" "-" "$RB run --case f_ivf.json"
+prep_with '"model": {"normal": "hertz"}' >f_normal.json
+row run_prep_normal_law_unknown 6-message 2 "'hertz'|linear_spring_dashpot" "-" "$RB run --case f_normal.json"
+case_with() { echo "{\"sample\": {\"file\": \"s.sample\"}, $PREP, \"case\": {\"inertial_number\": 0.01, \"strain_end\": 0.01, \"output_interval\": 0.01, $1}}"; }
+case_with '"model": {"rolling": "no_such"}' >f_roll.json
+row run_rolling_law_unknown 6-message 2 "'no_such'|luding_spring" "-" "$RB run --case f_roll.json"
+case_with '"model": {"rolling": "epsd", "rolling_params": {"mu_q": 1}}' >f_rpk.json
+row run_rolling_param_unknown 5-key 2 "'mu_q'|mu_r" "-" "$RB run --case f_rpk.json"
+case_with '"model": {"rolling": "epsd", "rolling_params": {"mu_r": -0.1}}' >f_rpn.json
+row run_rolling_param_negative 6-message 2 "'mu_r' = -0.1|[0, inf)" "-" "$RB run --case f_rpn.json"
+case_with '"model": {"rolling_params": {"c": 2}}' >f_rpnone.json
+row run_rolling_param_of_none 5-key 2 "rolling law 'none'|'c'" "-" "$RB run --case f_rpnone.json"
+case_with '"model": {"rolling": 5}' >f_rtype.json
+row run_rolling_law_type 6-message 2 "'rolling' = 5|law name" "-" "$RB run --case f_rtype.json"
+case_with '"model": {"rolling_params": 2.7}' >f_rptype.json
+row run_rolling_params_type 6-message 2 "'rolling_params' = 2.7|object" "-" "$RB run --case f_rptype.json"
+case_with '"model": {"tangential_params": {"mu_s": 0.2, "mu_d": 0.5}}' >f_mud.json
+row run_mu_d_above_mu_s 6-message 2 "'mu_d' = 0.5|mu_s = 0.2" "-" "$RB run --case f_mud.json"
+case_with '"control": "servo"' >f_ctl.json
+row run_control_unknown 6-message 2 "'servo'|stress_servo" "-" "$RB run --case f_ctl.json"
+case_with '"shear_rate": 5' >f_rates.json
+row run_two_rates 6-message 2 "'shear_rate' (= 5)|'inertial_number'" "-" "$RB run --case f_rates.json"
+case_with '"inertial_number": 0' | sed 's/"inertial_number": 0.01, //' >f_norate.json
+row run_no_rate 6-message 2 "'shear_rate' (= 0)|'inertial_number' (= 0)" "-" "$RB run --case f_norate.json"
+case_with '"output_interval": 0.1' | sed 's/"output_interval": 0.01, //' >f_oi.json
+row run_output_interval_above_strain_end 6-message 2 "'output_interval' = 0.1|strain_end = 0.01" "-" "$RB run --case f_oi.json"
+case_with "\"dt\": 1, $MODEL" >f_dt.json
+row run_dt_above_stability 6-message 2 "'dt' = 1|stability" "dtu.json" "$RB run --case f_dt.json --json dtu.json"
+case_with '"skin": 5' >f_skin.json
+row run_skin_range 3-number 2 "'skin' = 5|(0, 2]" "-" "$RB run --case f_skin.json"
+case_with '"threads": 0' >f_thr.json
+row run_case_threads_zero 3-number 2 "'threads' = 0|[1, inf)" "-" "$RB run --case f_thr.json"
+case_with '"hold_outputs": 0' >f_ho.json
+row run_hold_outputs_zero 3-number 2 "'hold_outputs' = 0|[1, 1e+06]" "-" "$RB run --case f_ho.json"
+case_with '"ledger_tolerance": -1' >f_lt.json
+row run_ledger_tolerance_negative 6-message 2 "'ledger_tolerance' = -1|(0, inf)" "-" "$RB run --case f_lt.json"
+case_with "\"checkpoint_interval\": 0.005, \"checkpoint_path\": \"no/such/dir/c.ckpt\", $MODEL" >f_ck.json
+row run_checkpoint_folder_missing 2-write 2 "no/such/dir/c.ckpt|checkpoint_path" "ck.json" "$RB run --case f_ck.json --json ck.json"
+case_with "\"boundary\": \"walls\", $MODEL" >f_bmm.json
+row run_boundary_mismatch 6-message 2 "'boundary' = walls|lees_edwards" "-" "$RB run --case f_bmm.json"
+echo '{"sample": {"file": "nope.sample"}, "case": {"inertial_number": 0.01}}' >f_nosample.json
+row run_sample_file_missing 6-message 2 "nope.sample|does not exist" "-" "$RB run --case f_nosample.json"
+row run_nothing_to_run 6-message 2 "--case|--read-lammps-data" "-" "$RB run"
+echo '[1, 2]' >f_array.json
+row run_case_not_object 6-message 2 "f_array.json|JSON object" "-" "$RB run --case f_array.json"
+
+# ---- the other commands: unknown names, malformed options, output paths that are files
+touch afile
+"$RB" sweep --print-preset tiny | sed 's/"luding_spring"/"no_such_law"/' >p_law.json
+row sweep_preset_unknown 6-message 2 "'no_such'|quick" "-" "$RB sweep --preset no_such --out pu --quiet"
+row sweep_preset_law_unknown 6-message 2 "p_law.json|'no_such_law'" "pl/plan.json" "$RB sweep --preset p_law.json --out pl --quiet"
+row sweep_shard_zero 3-number 2 "--shard '0/2'|1 <= K <= N" "-" "$RB sweep --preset tiny --shard 0/2 --out s0 --quiet"
+row sweep_shard_text 3-number 2 "--shard 'a/b'|whole number" "-" "$RB sweep --preset tiny --shard a/b --out s0 --quiet"
+row sweep_cases_file_missing 6-message 2 "no_such.txt" "-" "$RB sweep --preset tiny --cases no_such.txt --out s1 --quiet"
+row sweep_out_is_a_file 2-write 2 "afile" "-" "$RB sweep --preset tiny --out afile --quiet"
+row merge_shard_folder_missing 6-message 2 "no_such_dir" "m1/plan.json" "$RB merge --preset tiny --out m1 no_such_dir"
+row merge_no_shards 6-message cli "shards" "-" "$RB merge --preset tiny --out m2"
+row report_out_is_a_file 2-write 2 "--out 'afile'|folder" "-" "$RB report --preset tiny --no-battery --out afile"
+row verify_unknown_protocol 6-message cli "no_such|hysteresis" "-" "$RB verify --law luding_spring --protocol no_such --out v1"
+row verify_out_is_a_file 2-write 2 "afile" "-" "$RB verify --law luding_spring --protocol hysteresis --out afile"
+row bench_pairs_text 3-number cli "--pairs|x" "-" "$RB bench --pairs x --out b1"
+row laws_unknown_kind 6-message cli "no_kind:epsd|rolling:epsd" "-" "$RB laws no_kind:epsd"
 
 # ---- class 8: a folder in use. A slow sweep (the tiny preset to strain 6, some 15 s) holds
 # its folder; a second sweep and a merge into it are refused; then it is killed (SIGKILL: the

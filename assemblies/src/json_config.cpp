@@ -11,7 +11,7 @@ namespace {
 using nlohmann::json;
 
 void check_keys(const json& j, const std::string& what, const std::set<std::string>& valid) {
-  if (!j.is_object()) throw InputError(what + ": expected a JSON object");
+  if (!j.is_object()) throw InputError(what + ": expected a JSON object, got " + j.dump());
   for (const auto& [k, v] : j.items()) {
     if (!valid.count(k)) {
       std::string list;
@@ -20,34 +20,43 @@ void check_keys(const json& j, const std::string& what, const std::set<std::stri
     }
   }
 }
-template <class T>
-void opt(const json& j, const char* key, T& out) {
-  if (j.contains(key)) out = j.at(key).get<T>();
+// A law name: a string (which names are valid is checked when the laws are made).
+void law_name(const json& j, const std::string& what, const char* key, std::string& out) {
+  if (!j.contains(key)) return;
+  const json& v = j.at(key);
+  if (!v.is_string())
+    throw InputError(what + ": '" + key + "' = " + v.dump() + " is not allowed; allowed: a law name (a string; rollbench laws lists them)");
+  out = v.get<std::string>();
 }
-std::map<std::string, double> params(const json& j, const char* key) {
+// A law's parameters: an object of names and numbers.
+std::map<std::string, double> params(const json& j, const std::string& what, const char* key) {
   std::map<std::string, double> m;
-  if (j.contains(key))
-    for (const auto& [k, v] : j.at(key).items()) {
-      if (!v.is_number())
-        throw InputError(std::string("model: '") + key + "." + k + "' = " + v.dump() + " is not allowed; allowed: a number");
-      m[k] = v.get<double>();
-    }
+  if (!j.contains(key)) return m;
+  const json& p = j.at(key);
+  if (!p.is_object())
+    throw InputError(what + ": '" + key + "' = " + p.dump() +
+                     " is not allowed; allowed: an object of parameter names and numbers, e.g. {\"mu_r\": 0.1}");
+  for (const auto& [k, v] : p.items()) {
+    if (!v.is_number())
+      throw InputError(what + ": '" + key + "." + k + "' = " + v.dump() + " is not allowed; allowed: a number");
+    m[k] = v.get<double>();
+  }
   return m;
 }
 }  // namespace
 
-ModelSpec model_spec_from_json(const json& j) {
-  check_keys(j, "model", {"normal", "tangential", "rolling", "twisting", "normal_params", "tangential_params",
-                          "rolling_params", "twisting_params"});
+ModelSpec model_spec_from_json(const json& j, const std::string& what) {
+  check_keys(j, what, {"normal", "tangential", "rolling", "twisting", "normal_params", "tangential_params",
+                       "rolling_params", "twisting_params"});
   ModelSpec m;
-  opt(j, "normal", m.normal);
-  opt(j, "tangential", m.tangential);
-  opt(j, "rolling", m.rolling);
-  opt(j, "twisting", m.twisting);
-  m.normal_params = params(j, "normal_params");
-  m.tangential_params = params(j, "tangential_params");
-  m.rolling_params = params(j, "rolling_params");
-  m.twisting_params = params(j, "twisting_params");
+  law_name(j, what, "normal", m.normal);
+  law_name(j, what, "tangential", m.tangential);
+  law_name(j, what, "rolling", m.rolling);
+  law_name(j, what, "twisting", m.twisting);
+  m.normal_params = params(j, what, "normal_params");
+  m.tangential_params = params(j, what, "tangential_params");
+  m.rolling_params = params(j, what, "rolling_params");
+  m.twisting_params = params(j, what, "twisting_params");
   return m;
 }
 

@@ -663,7 +663,9 @@ TEST(AssembliesContactLoop, WindowedVectorLoopEqualsPlainPairLoopFastPathLaws) {
   const RollingSpringParams spring{250.0, 0.0, 0.1, 0.1};
   {
     using M = ContactModel<LudingAdhesive, TangentialSpringDashpotSlider, SpinTorqueTotalForce, NoTwisting>;
+#ifndef ROLLBENCH_MINIMAL_FAST_PATH  // the sanitizer build keeps one fast loop (registry.hpp)
     static_assert(rollbench::assemblies::detail::is_fast_model<M>);
+#endif
     expect_windowed_loop_equals_plain_loop<3>(M{luding3, tang, SpinTorqueTotalForce({0.1}), {}}, sample_3d(), 2e-6,
                                               "3D luding_adhesive + M1");
   }
@@ -708,6 +710,9 @@ TEST(AssembliesContactLoop, WindowedVectorLoopEqualsPlainPairLoopFastPathLaws) {
 // The fast path holds every law of the shear-rate comparison with both normal laws, and the
 // result says which path a run took.
 TEST(AssembliesDispatch, FastPathHoldsTheComparedLaws) {
+#ifdef ROLLBENCH_MINIMAL_FAST_PATH
+  GTEST_SKIP() << "built with ROLLBENCH_MINIMAL_FAST_PATH (the sanitizer build): the fast path holds one loop";
+#endif
   for (const char* normal : {"linear_spring_dashpot", "luding_adhesive"})
     for (const char* rolling : {"none", "spin_torque_total_force", "spin_torque_elastic_force", "relative_constant_torque",
                                 "kuhn_bagi_spring", "luding_spring", "contact_point_spring", "epsd"}) {

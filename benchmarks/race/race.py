@@ -19,23 +19,24 @@ One case, written for three engines (issue 5):
 Law mapping (every engine's parameters from the one CaseSpec below; stated in the report):
   normal     LAMMPS  `hooke k_n g damping mass_velocity limit_damping`  F = k_n d + g m_eff dd/dt, F >= 0
              LIGGGHTS `model hooke/stiffness` kn, gamman (= g, multiplied by m_eff), limitForce on
-             rollbench `linear_spring_dashpot` k_n, e: gamma_n = 2 sqrt(m_eff k_n)(-ln e)/sqrt(pi^2+ln^2 e).
+             rollbench: its default normal law (the linear spring-dashpot) with k_n, e:
+             gamma_n = 2 sqrt(m_eff k_n)(-ln e)/sqrt(pi^2+ln^2 e).
              g is chosen so that the engines' restitution equals e for the pair of two spheres of
              mean mass; other pairs differ (gamma/m_eff ~ m_eff^-1/2 in rollbench, constant in the
              engines): e ranges over the values printed by `describe()`.
   tangential LAMMPS `tangential linear_history k_t 0 mu` ; LIGGGHTS `tangential history`,
-             tangential_damping off, kt ; rollbench `spring_dashpot_slider` k_t, gamma_t = 0, mu_s = mu_d.
+             tangential_damping off, kt ; rollbench: its default tangential law (the spring-
+             dashpot-slider) with k_t, gamma_t = 0, mu_s = mu_d.
              Coulomb limit: engines mu |F_n(total)|, rollbench mu F_n(elastic).
-  rolling    LAMMPS `rolling sds k_roll 0 mu_roll` == rollbench `luding_spring` k_r = k_roll,
-             gamma_r = 0, mu_r_s = mu_r_d = mu_roll (same v_r = R* w_rel x n; LAMMPS uses
-             R* = R_i R_j/(R_i+R_j) of the radii, rollbench of the lever arms a = R - d/2;
-             limit mu_roll |F_n(total)| vs mu_r F_n(elastic)).
-             LIGGGHTS `rolling_friction epsd2` (coefficientRollingFriction mu_r): incremental spring
-             torque, k_r = k_t R*^2, |M| <= mu_r R* |F_n| == rollbench `epsd` with the same
-             angular stiffness k_t R*^2 (its k_r = c k_n mu_r^2 R*^2 with c = k_t/(k_n mu_r^2)),
-             rolling dashpot off (epsd2 has none). With k_roll = k_t the sds and epsd2 angular
-             stiffnesses are equal too (k_roll R*^2), so all three engines have the same rolling
-             stiffness and the same maximum rolling torque mu_r R* F_n.
+  rolling    LAMMPS `rolling sds k_roll 0 mu_roll` with k_roll = k_t; LIGGGHTS `rolling_friction
+             epsd2` (coefficientRollingFriction mu_r; its spring k_r = k_t R*^2, no dashpot). Each
+             is raced against the rollbench law that computes it: the law whose trait
+             `engine_counterparts` lists the engine's keyword (`rollbench_race --counterparts`),
+             set up from the engine's mu_r and rolling stiffness k_t by its trait `for_engine`
+             (laws/include/rollbench/laws/traits.hpp; the differences each law's header states).
+             With k_roll = k_t the two engines' angular stiffnesses are equal (k_t R*^2), so all
+             three engines have the same rolling stiffness and the same maximum rolling torque
+             mu_r R* F_n.
   walls      the same laws against a flat wall (R* = R_i), no wall spin.
 
 Usage:
@@ -128,10 +129,6 @@ class CaseSpec:
         c = g * math.sqrt(m_eff / self.k_n) / 2
         return math.exp(-math.pi * c / math.sqrt(1 - c * c))
 
-    def epsd_c(self) -> float:
-        """rollbench epsd prefactor c with c k_n mu_r^2 R*^2 = k_t R*^2 (LIGGGHTS epsd2)."""
-        return self.k_t / (self.k_n * self.mu_r ** 2)
-
     def key(self) -> str:
         """Hash of what the packing depends on (not the race's run length or rolling switch)."""
         packing = {k: v for k, v in asdict(self).items() if k not in ("steps", "thermo", "rolling", "name")}
@@ -165,7 +162,7 @@ def describe(spec: CaseSpec) -> str:
         f"  shear rate {spec.gdot:g} 1/s by walls at -V/2, +V/2; {spec.steps} timed steps (strain {spec.gdot*spec.dt*spec.steps:.3f}) "
         + (f"after a LAMMPS pre-shear of {spec.preshear_steps} steps" if spec.preshear_steps > 0 else
          "from the frictionless compressed packing with the linear velocity profile and spins imposed"),
-        f"  rollbench epsd c = k_t/(k_n mu_r^2) = {spec.epsd_c():.6g}; mean sphere mass {m:.4g} kg",
+        f"  mean sphere mass {m:.4g} kg",
     ]
     return "\n".join(lines)
 
@@ -663,19 +660,30 @@ def rollbench_available(exe: str | None) -> str | None:
     return None
 
 
-def rollbench_rolling_params(law: str, spec: CaseSpec) -> dict:
-    """The parameters of the rollbench law that stands for an engine's rolling law (the mapping
-    of the module docstring): LAMMPS `rolling sds` -> `luding_spring`, LIGGGHTS `epsd2` -> `epsd`."""
-    if law == "luding_spring":
-        return {"k_r": spec.k_t, "gamma_r": 0.0, "mu_r_s": spec.mu_r, "mu_r_d": spec.mu_r}
-    if law == "epsd":
-        return {"mu_r": spec.mu_r, "c": spec.epsd_c(), "eta_r": 0.0}
-    if law == "none":
-        return {}
-    raise ValueError(f"race.py has no engine mapping for the rollbench law '{law}'")
+# The engines' rolling laws as the race writes them (the decks above), and the rollbench law that
+# computes each: read from the driver (each law's trait engine_counterparts), never listed here.
+ENGINE_ROLLING = {"lammps": "rolling sds", "liggghts": "rolling_friction epsd2"}
 
 
-def run_rollbench(exe: str, spec: CaseSpec, law: str, data: Path, threads: int, work: Path) -> dict:
+def rollbench_counterparts(exe: str) -> tuple[dict, str]:
+    """{engine: rollbench law} for the engines' rolling laws of the race, and the law without
+    rolling resistance (`rollbench_race --counterparts`)."""
+    out = subprocess.run([exe, "--counterparts"], capture_output=True, text=True)
+    if out.returncode != 0:
+        raise RuntimeError(f"{exe} --counterparts failed: {(out.stdout + out.stderr)[-1000:]}")
+    j = json.loads(out.stdout.strip().splitlines()[-1])
+    laws = {}
+    for engine, keyword in ENGINE_ROLLING.items():
+        found = [c["law"] for c in j["counterparts"] if c["engine"] == engine and c["keyword"] == keyword]
+        if len(found) != 1:
+            raise RuntimeError(f"rollbench has {len(found)} laws that compute {engine} `{keyword}` "
+                               f"(each law's trait engine_counterparts); the race needs exactly one")
+        laws[engine] = found[0]
+    return laws, j["free_law"]
+
+
+def run_rollbench(exe: str, spec: CaseSpec, law: str, data: Path, threads: int, work: Path,
+                  from_engine: bool) -> dict:
     """The same case through rollbench_race (the solver's API). 2D: the unit-depth data file, so
     that the masses equal the other engines' (see unit_depth_data)."""
     work.mkdir(parents=True, exist_ok=True)
@@ -685,8 +693,8 @@ def run_rollbench(exe: str, spec: CaseSpec, law: str, data: Path, threads: int, 
            "--steps", str(spec.steps), "--sample-every", str(spec.thermo), "--dt", repr(spec.dt),
            "--skin", repr(spec.skin), "--shear-rate", repr(spec.gdot), "--k-n", repr(spec.k_n), "--e", repr(spec.e),
            "--k-t", repr(spec.k_t), "--mu", repr(spec.mu)]
-    for name, value in rollbench_rolling_params(law, spec).items():
-        cmd += ["--rolling-param", f"{name}={value!r}"]
+    if from_engine:  # the engine's rolling law: mu_r and its stiffness k_roll = k_t (see the docstring)
+        cmd += ["--engine-mu-r", repr(spec.mu_r), "--engine-k-r", repr(spec.k_t)]
     env = dict(ENV, OMP_NUM_THREADS=str(threads))
     t0 = time.time()
     out = subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True)
@@ -721,23 +729,23 @@ class Entry:
     runs: list = field(default_factory=list)
 
 
-def engines_for(spec: CaseSpec, have_rollbench: bool) -> list[tuple[str, str | None]]:
+def engines_for(spec: CaseSpec, rollbench_laws: dict | None, free_law: str) -> list[tuple[str, str | None]]:
     """(engine, rollbench law) in the interleaving order of one pair."""
     out = []
-    if have_rollbench:
+    if rollbench_laws is not None:
         if spec.rolling:
-            out += [("rollbench:luding_spring", "luding_spring"), ("rollbench:epsd", "epsd")]
+            out += [(f"rollbench:{law}", law) for law in dict.fromkeys(rollbench_laws.values())]
         else:
-            out += [("rollbench:none", "none")]
+            out += [(f"rollbench:{free_law}", free_law)]
     out += [("lammps", None), ("liggghts", None)]
     return out
 
 
-def counterpart(engine: str, spec: CaseSpec) -> str:
+def counterpart(engine: str, spec: CaseSpec, rollbench_laws: dict, free_law: str) -> str:
     """The rollbench run an engine is compared with."""
     if not spec.rolling:
-        return "rollbench:none"
-    return "rollbench:luding_spring" if engine == "lammps" else "rollbench:epsd"
+        return f"rollbench:{free_law}"
+    return f"rollbench:{rollbench_laws.get(engine, free_law)}"
 
 
 def race(args) -> int:
@@ -749,7 +757,7 @@ def race(args) -> int:
             ensure_engines()
             break
     why_not = rollbench_available(args.rollbench)
-    have_rb = why_not is None
+    rb_laws, free_law = (rollbench_counterparts(args.rollbench) if why_not is None else (None, "none"))
     cases = [CASES[c] for c in args.cases.split(",")]
     if args.quick:
         cases = [replace(c, steps=max(c.steps // 4, 200)) for c in cases]
@@ -765,7 +773,7 @@ def race(args) -> int:
     for threads in threads_list:
         for spec in cases:
             data = data_of[spec.name]
-            plan = engines_for(spec, have_rb)
+            plan = engines_for(spec, rb_laws, free_law)
             skip: set[str] = set()
             for pair in range(args.pairs):
                 for engine, law in plan:
@@ -777,7 +785,8 @@ def race(args) -> int:
                         if law is None:
                             r = run_engine(engine, spec, data, threads, work / "runs")
                         else:
-                            r = run_rollbench(args.rollbench, spec, law, data, threads, work / "runs")
+                            r = run_rollbench(args.rollbench, spec, law, data, threads, work / "runs",
+                                              from_engine=spec.rolling)
                     except RuntimeError as err:
                         failures.append(f"{engine} {spec.name} threads={threads}: {str(err).splitlines()[0]}")
                         (work / "runs" / f"FAILED_{engine.replace(':','_')}_{spec.name}_t{threads}.txt").write_text(str(err))
@@ -788,8 +797,8 @@ def race(args) -> int:
                     print(f"race: {spec.name} threads={threads} pair {pair+1}/{args.pairs} {engine:24s} "
                           f"{r['particle_steps_per_s']/1e6:6.3f} M particle-steps/s  Z={r['coordination']:.3f}  "
                           f"{r['ns_per_contact']:.1f} ns/contact  load {os.getloadavg()[0]:.1f}", flush=True)
-                    write_outputs(out, cases, threads_list, entries, failures, why_not, args, quiet=True)
-    write_outputs(out, cases, threads_list, entries, failures, why_not, args)
+                    write_outputs(out, cases, threads_list, entries, failures, why_not, args, (rb_laws or {}, free_law), quiet=True)
+    write_outputs(out, cases, threads_list, entries, failures, why_not, args, (rb_laws or {}, free_law))
     return 0
 
 
@@ -797,7 +806,7 @@ def median_min_max(v):
     return (statistics.median(v), min(v), max(v)) if v else (float("nan"),) * 3
 
 
-def write_outputs(out: Path, cases, threads_list, entries, failures, why_not, args, quiet=False) -> None:
+def write_outputs(out: Path, cases, threads_list, entries, failures, why_not, args, laws, quiet=False) -> None:
     rows, runs_rows, phys_rows = [], [], []
     for (engine, case, threads), e in sorted(entries.items(), key=lambda kv: (kv[0][1], kv[0][2], kv[0][0])):
         if not e.runs:
@@ -808,7 +817,7 @@ def write_outputs(out: Path, cases, threads_list, entries, failures, why_not, ar
         ns = median_min_max([r["ns_per_contact"] for r in e.runs])
         speed = sp_lo = sp_hi = ""
         if not engine.startswith("rollbench"):
-            rb = entries.get((counterpart(engine, spec), case, threads))
+            rb = entries.get((counterpart(engine, spec, *laws), case, threads))
             if rb and rb.runs:
                 rb_tp = {r["pair"]: r["particle_steps_per_s"] for r in rb.runs}
                 ratios = [rb_tp[r["pair"]] / r["particle_steps_per_s"] for r in e.runs if r["pair"] in rb_tp]

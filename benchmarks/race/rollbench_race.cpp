@@ -4,8 +4,10 @@
 // physics (coordination number, normal and shear stress).
 //
 // Parameters are those of race.py's CaseSpec, passed explicitly (the script derives every
-// engine's input from one description, and maps each engine's rolling law onto a rollbench law
-// and its parameters: --law, --rolling-param). Stress: the solver's Love–Weber average over the cell,
+// engine's input from one description). The rolling law is the rollbench law that computes the
+// engine's (`--counterparts` lists them: each law's trait engine_counterparts, traits.hpp), set up
+// from the engine's inputs by the law's trait for_engine (`--engine-mu-r`, `--engine-k-r`), or
+// given by its own parameters (`--rolling-param`). Stress: the solver's Love–Weber average over the cell,
 // wall contacts included, compressive positive (assemblies.hpp CurveRow); in a steady state it
 // equals the wall traction the engines report. Units: SI.
 #include <CLI/CLI.hpp>
@@ -32,12 +34,25 @@ int main(int argc, char** argv) {
   long steps = 1000, sample_every = 50;
   double dt = 5e-6, skin = 0.2e-3, gdot = 5.0, pressure = 2500.0;
   double k_n = 500, e = 0.7, k_t = 500.0 * 2 / 7, mu = 0.5;
-  app.add_option("--data", data, "LAMMPS data file (atom_style sphere, Atoms + Velocities)")->required()->check(CLI::ExistingFile);
+  auto* data_opt = app.add_option("--data", data, "LAMMPS data file (atom_style sphere, Atoms + Velocities)")->check(CLI::ExistingFile);
   app.add_option("--dim", dim, "2 or 3")->check(CLI::IsMember({2, 3}));
   app.add_option("--law", law, "rolling law (a registry name: " + rollbench::RollingLaws::names_joined() + ")")
       ->check(CLI::IsMember(rollbench::RollingLaws::names()));
-  app.add_option("--rolling-param", rolling_param_args,
-                 "a parameter of the rolling law, NAME=VALUE (repeatable; the law's others keep their defaults)");
+  auto* given = app.add_option("--rolling-param", rolling_param_args,
+                               "a parameter of the rolling law, NAME=VALUE (repeatable; the law's others keep their defaults)");
+  double engine_mu_r = 0, engine_k_r = 0;
+  auto* from_engine = app.add_option("--engine-mu-r", engine_mu_r,
+                                     "set the rolling law up as the engine law it stands for (its trait for_engine): the "
+                                     "engine's torque limit mu_r R* |F_n| ...")
+                          ->check(CLI::PositiveNumber);
+  app.add_option("--engine-k-r", engine_k_r, "... and its rolling stiffness as k_r R*^2, N/m (with --engine-mu-r)")
+      ->check(CLI::PositiveNumber)
+      ->needs(from_engine);
+  from_engine->needs("--engine-k-r")->excludes(given);
+  bool counterparts = false;
+  app.add_flag("--counterparts", counterparts,
+               "print, as JSON, the rollbench law of each engine law it computes (and the law with no rolling "
+               "resistance), then exit");
   app.add_option("--threads", threads, "OpenMP threads")->check(CLI::Range(1, 256));
   app.add_option("--steps", steps, "time steps")->check(CLI::Range(1L, 100000000L));
   app.add_option("--sample-every", sample_every, "steps between samples")->check(CLI::Range(1L, 100000000L));
@@ -50,6 +65,17 @@ int main(int argc, char** argv) {
   app.add_option("--k-t", k_t, "tangential stiffness, N/m")->check(CLI::PositiveNumber);
   app.add_option("--mu", mu, "sliding friction");
   CLI11_PARSE(app, argc, argv);
+  if (counterparts) {
+    nlohmann::json out{{"free_law", rollbench::RollingLaws::free_law()}, {"counterparts", nlohmann::json::array()}};
+    for (const auto& c : rollbench::RollingLaws::engine_counterparts())
+      out["counterparts"].push_back({{"law", c.law}, {"engine", c.engine}, {"keyword", c.keyword}});
+    std::cout << out.dump() << std::endl;
+    return 0;
+  }
+  if (data_opt->count() == 0) {
+    std::cerr << "rollbench_race: --data is required (or --counterparts)\n";
+    return 2;
+  }
   try {
     std::map<std::string, double> rolling_params;
     for (const auto& a : rolling_param_args) {
@@ -89,7 +115,10 @@ int main(int argc, char** argv) {
     cfg.model.normal_params = {{"k_n", k_n}, {"e", e}};
     cfg.model.tangential_params = {{"k_t", k_t}, {"gamma_t", 0.0}, {"mu_s", mu}, {"mu_d", mu}};
     cfg.model.rolling = law;
-    cfg.model.rolling_params = rolling_params;  // validated by name and range when the model is built
+    // validated by name and range when the model is built
+    cfg.model.rolling_params = from_engine->count() > 0
+                                   ? rollbench::RollingLaws::params_for_engine(law, {engine_mu_r, engine_k_r, k_n})
+                                   : rolling_params;
     const asmb::CaseResult r = asmb::run_case(sample, cfg);
     nlohmann::json out;
     out["status"] = asmb::to_string(r.status);

@@ -34,3 +34,11 @@ if(ROLLBENCH_BUILD_APP)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_law_table.cmake)
   set_tests_properties(readme_law_table PROPERTIES LABELS properties TIMEOUT 60)
 endif()
+
+# The law fuzzer (fuzz_laws.cpp): every registered law combination on random contacts with
+# random parameters in their allowed ranges, a fixed number of iterations here; run it longer
+# on demand (`fuzz_laws --iterations N --seed S`).
+add_executable(fuzz_laws fuzz_laws.cpp)
+target_link_libraries(fuzz_laws PRIVATE rollbench::laws rollbench_warnings)
+add_test(NAME fuzz_laws COMMAND fuzz_laws --iterations 200000 --seed 1)
+set_tests_properties(fuzz_laws PROPERTIES LABELS "robustness;fuzz;properties" TIMEOUT 600)

@@ -306,7 +306,7 @@ TEST(Registry, UnknownNamesListTheValidOnes) {
     ADD_FAILURE() << "no error";
   } catch (const ParameterError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "law 'epsd': unknown parameter 'mu'; valid: mu_r, c, eta_r, f, use_elastic_force");
+              "rolling law 'epsd': unknown parameter 'mu'; valid: mu_r, c, eta_r, f, use_elastic_force");
   }
   const auto law = RollingLaws::make("epsd", {{"mu_r", 0.2}, {"c", 3.0}});
   EXPECT_EQ(std::get<Epsd>(law).p.c, 3.0);

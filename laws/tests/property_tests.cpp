@@ -733,11 +733,49 @@ TYPED_TEST(TorqueLaw, TraitsMatchTheLawsOwnEvaluation) {
   typename L::State s{};
   const TorqueOutput out = law.evaluate(k, fn, s);
   const double M_m = t.mu_r * k.R_star * fn.f;
-  if (L::info.kind == LawKind::rolling && std::isfinite(out.max_torque) && out.max_torque > 0.0)
+  if (L::info.kind == LawKind::rolling && std::isfinite(out.max_torque) && out.max_torque > 0.0) {
     EXPECT_NEAR(out.max_torque, M_m, 1e-12 * M_m) << L::info.name;
+  }
   if (L::expected.response == Response::elastic_plastic) {
     const double k_ang = law.angular_stiffness(c);
     ASSERT_GT(k_ang, 0.0) << L::info.name;
+    ASSERT_LT(norm(out.torque_i), 0.5 * out.max_torque) << L::info.name << ": not in stick";
+    EXPECT_NEAR(norm(out.torque_i), k_ang * w * dt, 1e-9 * k_ang * w * dt) << L::info.name;
+  }
+}
+
+// ---- engine counterparts (traits.hpp EngineCounterpart, for_engine) --------------------------
+// A law that states an engine counterpart is set up by for_engine from the engine's inputs (μ_r =
+// 0.1, k_r = 250 N/m). What the race relies on, asserted from the law's TorqueOutput at the
+// contact of TraitsMatchTheLawsOwnEvaluation: the engine's maximum torque μ_r R* F_n (1e-12
+// relative) and its angular stiffness k_r R*² in stick (1e-9 relative, the first step of a spring).
+TYPED_TEST(TorqueLaw, EngineCounterpartHasTheEnginesLimitAndStiffness) {
+  using L = TypeParam;
+  if constexpr (!requires { L::engine_counterparts; }) {
+    GTEST_SKIP() << "twisting laws state no engine counterpart";
+  } else if constexpr (L::engine_counterparts.size() == 0) {
+    GTEST_SKIP() << L::info.name << " computes no engine's law";
+  } else {
+    const double R = 1e-3, delta = 1e-6, k_n = 1e4, dt = 1e-6, w = 1e-3;
+    const double m = 2500 * 4.0 / 3.0 * std::numbers::pi * R * R * R;
+    Pair p;
+    p.i = Body{{0, 0, 0}, {}, {}, R, m, 0.4 * m * R * R};
+    p.j = Body{{-(2 * R - delta), 0, 0}, {}, {}, R, m, 0.4 * m * R * R};
+    const LinearSpringDashpot normal{{k_n, 1.0}};
+    LinearSpringDashpot::State ns{};
+    const ContactKinematics k0 = p.kinematics(dt);
+    const NormalOutput fn0 = normal.evaluate(k0, ns);
+    const EngineRolling e{0.1, 250.0, fn0.k_n};
+    const L law(L::for_engine(e));
+    p.i.w = loading_spin<L>(k0.n, w);
+    const ContactKinematics k = p.kinematics(dt);
+    ns = {};
+    const NormalOutput fn = normal.evaluate(k, ns);
+    typename L::State s{};
+    const TorqueOutput out = law.evaluate(k, fn, s);
+    const double M_m = e.mu_r * k.R_star * fn.f;
+    EXPECT_NEAR(out.max_torque, M_m, 1e-12 * M_m) << L::info.name;
+    const double k_ang = e.k_r * k.R_star * k.R_star;
     ASSERT_LT(norm(out.torque_i), 0.5 * out.max_torque) << L::info.name << ": not in stick";
     EXPECT_NEAR(norm(out.torque_i), k_ang * w * dt, 1e-9 * k_ang * w * dt) << L::info.name;
   }

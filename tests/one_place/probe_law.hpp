@@ -22,6 +22,7 @@ struct OnePlaceProbe : LudingSpring {
       "tests/one_place/probe_law.hpp; the equations of docs/laws.md §4.1", LudingSpring::info.equation,
       LudingSpring::info.state, "exists only in the one-place test build"};
   static constexpr std::string_view label = "";
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // Model 5's LAMMPS counterpart is Model 5's
   OnePlaceProbe() = default;
   // validated under its own name (errors name the law the user asked for)
   explicit OnePlaceProbe(const Params& params) {

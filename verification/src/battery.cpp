@@ -216,11 +216,11 @@ std::vector<std::string> write_battery_outputs(const std::vector<VerdictRecord>&
       for (const auto& col : cols) {
         auto it = m.find({row, col});
         if (it == m.end()) continue;
-        const Cell& c = it->second;
-        if (c.expected.empty() || c.verdict == "info" || c.verdict == c.expected) continue;
-        md << "- **" << row << " / " << col << "**: measured " << c.verdict << ", expected " << c.expected << ".";
+        const Cell& cell = it->second;
+        if (cell.expected.empty() || cell.verdict == "info" || cell.verdict == cell.expected) continue;
+        md << "- **" << row << " / " << col << "**: measured " << cell.verdict << ", expected " << cell.expected << ".";
         for (const auto& r : records)
-          if (law_key(r) == row && r.protocol == col && r.verdict == c.verdict && (c.verdict == "fail" || r.headline))
+          if (law_key(r) == row && r.protocol == col && r.verdict == cell.verdict && (cell.verdict == "fail" || r.headline))
             md << " " << r.figure << " = " << fmt(r.value, 4) << " (" << r.note << ").";
         md << "\n";
         any = true;

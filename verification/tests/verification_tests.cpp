@@ -134,8 +134,11 @@ TEST(RateIndependence, SpringSliderCurvesIdenticalAcrossRates) {
   const std::vector<std::string> laws{"luding_spring", "kuhn_bagi_spring", "contact_point_spring", "epsd", "iwashita_oda"};
   const auto rs = battery(laws, {"rate_kinematic"});
   for (const auto& law : laws)
-    for (const auto& r : rs)
-      if (r.law == law && r.protocol == "rate_kinematic") EXPECT_LE(r.value, 1e-9) << describe(r);
+    for (const auto& r : rs) {
+      if (r.law == law && r.protocol == "rate_kinematic") {
+        EXPECT_LE(r.value, 1e-9) << describe(r);
+      }
+    }
   // and a viscous law is measurably rate dependent (its torque scales with the rate)
   const auto rv = battery({"viscous_torque"}, {"rate_kinematic"});
   EXPECT_GT(find(rv, "viscous_torque", "rate_kinematic", "max |M").value, 1.0);
@@ -421,8 +424,11 @@ TEST(Discrimination, RollingVelocityTable) {
 // history mapped by each law's swap rule (round-off, 1e-9 of M_max).
 TEST(Swap, EveryLawGivesIdenticalTorques) {
   const auto rs = battery({}, {"swap"});
-  for (const auto& r : rs)
-    if (r.protocol == "swap" && std::isfinite(r.value)) EXPECT_LE(r.value, 1e-9) << describe(r);
+  for (const auto& r : rs) {
+    if (r.protocol == "swap" && std::isfinite(r.value)) {
+      EXPECT_LE(r.value, 1e-9) << describe(r);
+    }
+  }
 }
 
 // A harness given a name it does not know says so, listing the valid ones; a protocol that does

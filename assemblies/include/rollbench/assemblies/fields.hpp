@@ -263,7 +263,7 @@ std::vector<std::string> csv_cells(const T& r, Format fmt) {
   return out;
 }
 
-ModelSpec model_spec_from_json(const nlohmann::json& j);
+ModelSpec model_spec_from_json(const nlohmann::json& j, const std::string& what);
 nlohmann::json to_json(const ModelSpec& m);
 
 // The JSON object of c: one key per field (J = nlohmann::ordered_json keeps the list's order).
@@ -337,7 +337,7 @@ T fields_from_json(const J& j, std::string_view what, T c = T{}) {
               if (!v.is_string()) throw InputError(std::string(what) + ": '" + key + "' = " + v.dump() + " is not allowed; allowed: stress_servo, constant_volume");
               c.*m = control_from_string(v.template get<std::string>());
             } else if constexpr (std::is_same_v<M, ModelSpec>) {
-              c.*m = model_spec_from_json(v);
+              c.*m = model_spec_from_json(v, std::string(what) + ".model");
             } else if constexpr (std::is_same_v<M, std::array<double, 3>>) {
               if (!v.is_array() || v.size() < 1 || v.size() > 3)
                 throw InputError(std::string(what) + ": '" + key + "' = " + v.dump() + " is not allowed; allowed: 1 to 3 numbers " + describe_range(f));

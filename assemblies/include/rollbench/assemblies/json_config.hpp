@@ -10,7 +10,7 @@
 
 namespace rollbench::assemblies {
 
-ModelSpec model_spec_from_json(const nlohmann::json& j);
+ModelSpec model_spec_from_json(const nlohmann::json& j, const std::string& what = "model");
 PrepConfig prep_config_from_json(const nlohmann::json& j);
 CaseConfig case_config_from_json(const nlohmann::json& j);
 nlohmann::json to_json(const ModelSpec& m);

@@ -81,7 +81,8 @@ template <class... L>
 inline constexpr bool all_torque_traits<std::variant<L...>> = (TorqueLawTraits<L> && ...);
 static_assert(all_normal_traits<NormalLaw>, "a normal law lacks the trait of traits.hpp (with_stiffness)");
 static_assert(all_rolling_traits<RollingLaw>,
-              "a rolling law lacks a trait of traits.hpp (label, expected, with_strength, angular_stiffness, loop_form)");
+              "a rolling law lacks a trait of traits.hpp (label, expected, with_strength, angular_stiffness, loop_form, "
+              "engine_counterparts and, if it has any, for_engine)");
 static_assert(all_torque_traits<TwistingLaw>,
               "a twisting law lacks a trait of traits.hpp (label, expected, with_strength, angular_stiffness)");
 
@@ -223,10 +224,15 @@ struct Catalogue<std::variant<Laws...>> {
   static Variant make(std::string_view name, const std::map<std::string, double>& params = {}) {
     Variant out;
     bool found = false;
-    (void)((Laws::info.name == name
-                ? (out = Laws(params_from_map<typename Laws::Params>(name, params)), found = true)
-                : false) ||
-           ...);
+    try {
+      (void)((Laws::info.name == name
+                  ? (out = Laws(params_from_map<typename Laws::Params>(name, params)), found = true)
+                  : false) ||
+             ...);
+    } catch (const ParameterError& e) {
+      // "rolling law 'none': unknown parameter 'c'": which of a model's laws the error is about
+      throw ParameterError(std::string(kind_name()) + " " + e.what());
+    }
     if (!found)
       throw ParameterError("unknown " + std::string(kind_name()) + " law '" + std::string(name) +
                            "'; valid: " + names_joined());
@@ -250,6 +256,54 @@ struct Catalogue<std::variant<Laws...>> {
       throw ParameterError("unknown " + std::string(kind_name()) + " law '" + std::string(name) +
                            "'; valid: " + names_joined());
     return out;
+  }
+
+  // Every engine law that a law of this kind computes (its trait engine_counterparts).
+  struct Counterpart {
+    std::string law, engine, keyword;
+  };
+  static std::vector<Counterpart> engine_counterparts()
+    requires(RollingLawTraits<Laws> && ...)
+  {
+    std::vector<Counterpart> out;
+    const auto add = [&out](std::string_view law, const auto& list) {
+      for (const EngineCounterpart& c : list) out.push_back({std::string(law), std::string(c.engine), std::string(c.keyword)});
+    };
+    (add(Laws::info.name, Laws::engine_counterparts), ...);
+    return out;
+  }
+  // The parameters of the law `name` that reproduce the engine law it stands for, for the
+  // engine's inputs e (its trait for_engine). A law with no engine counterpart, or an unknown
+  // law: ParameterError.
+  static std::map<std::string, double> params_for_engine(std::string_view name, const EngineRolling& e)
+    requires(RollingLawTraits<Laws> && ...)
+  {
+    std::map<std::string, double> out;
+    bool found = false, mapped = false;
+    const auto one = [&]<class L>() {
+      if (L::info.name != name) return;
+      found = true;
+      if constexpr (L::engine_counterparts.size() > 0) {
+        const L law(L::for_engine(e));  // validated: an engine input it cannot take is an error naming the field
+        out = params_to_map(law.p);
+        mapped = true;
+      }
+    };
+    (one.template operator()<Laws>(), ...);
+    if (!found)
+      throw ParameterError("unknown " + std::string(kind_name()) + " law '" + std::string(name) + "'; valid: " + names_joined());
+    if (!mapped)
+      throw ParameterError(std::string(kind_name()) + " law '" + std::string(name) +
+                           "' computes no engine's law (its engine_counterparts is empty); laws that do: " +
+                           counterpart_names());
+    return out;
+  }
+  static std::string counterpart_names()
+    requires(RollingLawTraits<Laws> && ...)
+  {
+    std::string s;
+    for (const auto& c : engine_counterparts()) s += (s.empty() ? "" : ", ") + c.law + " (" + c.engine + " " + c.keyword + ")";
+    return s.empty() ? std::string("(none)") : s;
   }
 
   // The parameters of the normal law `name` set up for the target t (its trait with_stiffness,

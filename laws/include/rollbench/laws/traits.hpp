@@ -13,17 +13,22 @@
 // pair, from its equations (the closed form the battery's sphere–sphere protocols compare with):
 //   LoopForm loop_form(const PairPoint&, const PairMotion&) const;
 // so that adding a law is its header and one registry entry: nothing outside them names it.
+// and the engine laws it stands for (empty for most; with `for_engine` when not empty):
+//   static constexpr std::array<EngineCounterpart, N> engine_counterparts;
+//   static Params for_engine(const EngineRolling&);
 // Every normal law (`NormalLawTraits`) sets itself up for a reference contact:
 //   static Params with_stiffness(const NormalTarget&);      // parameters for a given stiffness
 //
 // Units: SI (m, kg, s, N, rad).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <concepts>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace rollbench {
 
@@ -159,6 +164,21 @@ struct LoopForm {
   }
 };
 
+// An established engine's rolling law in the common terms its input gives (the race,
+// benchmarks/race/race.py): the limit of its torque and its rolling stiffness.
+struct EngineRolling {
+  double mu_r = 0;  // the engine's torque limit is mu_r R* |F_n|, −
+  double k_r = 0;   // its rolling stiffness as a pseudo-force stiffness (angular stiffness k_r R*²), N/m
+  double k_n = 0;   // the contact's normal stiffness, N/m (for a law whose stiffness is a multiple of it)
+};
+// An engine law that a rollbench law computes (the same torque for the same motion, up to what
+// the law's header says differs): the race compares the engine with this law, set up by the
+// law's `for_engine`.
+struct EngineCounterpart {
+  std::string_view engine;   // "lammps" | "liggghts"
+  std::string_view keyword;  // the engine input that selects the law, e.g. "rolling sds"
+};
+
 // The contact a normal law is set up for (the battery: a ball resting on a wall at the reference
 // overlap; the sweep: two particles of the mean radius at the mean contact force). A law sets its
 // parameters so that its elastic force at the overlap `delta` is k_n·delta (k_n is the secant
@@ -196,6 +216,10 @@ concept TorqueLawTraits = requires(const Law& law, const StrengthTarget& t, cons
 template <class Law>
 concept RollingLawTraits = TorqueLawTraits<Law> && requires(const Law& law, const PairPoint& p, const PairMotion& m) {
   { law.loop_form(p, m) } -> std::same_as<LoopForm>;
+  requires std::same_as<typename std::remove_cvref_t<decltype(Law::engine_counterparts)>::value_type, EngineCounterpart>;
+  requires Law::engine_counterparts.size() == 0 || requires(const EngineRolling& e) {
+    { Law::for_engine(e) } -> std::same_as<typename Law::Params>;
+  };
 };
 
 }  // namespace rollbench

@@ -34,6 +34,7 @@ struct CappedViscousTorque {
   };
   struct State {};
   static constexpr std::string_view label = "";
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
   static constexpr Expectation expected{Objectivity::always, false, Response::capped_viscous, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::total;
   // cap μ_r R* |F_n| = t.M_m(), reached at the spin t.omega_c

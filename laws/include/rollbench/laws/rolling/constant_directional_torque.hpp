@@ -40,6 +40,7 @@ struct ConstantDirectionalTorque {
   // i ↔ j: the torque on the new i is the old q_j = −q_i
   static State swapped(const State& s) { return {-1.0 * s.q_prev}; }
   static constexpr std::string_view label = "";
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
   static constexpr Expectation expected{Objectivity::always, false, Response::constant_torque, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::total;
   static Params with_strength(const StrengthTarget& t) { return {t.mu_r}; }  // lever R*

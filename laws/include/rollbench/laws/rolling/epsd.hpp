@@ -65,6 +65,18 @@ struct Epsd {
   static State swapped(const State& s) { return {-s.M}; }
 
   static constexpr std::string_view label = "";
+  // LIGGGHTS `rolling_friction epsd2` is this law with its rolling stiffness k_t R*² and no
+  // dashpot: k_r = c k_n μ_r² R*² = e.k_r R*² gives c = e.k_r/(k_n μ_r²); LIGGGHTS keeps the
+  // stored torque unprojected (the header's notes).
+  static constexpr std::array engine_counterparts{EngineCounterpart{"liggghts", "rolling_friction epsd2"}};
+  static Params for_engine(const EngineRolling& e) {
+    Params q;
+    q.mu_r = e.mu_r;
+    q.c = e.k_r / (e.k_n * e.mu_r * e.mu_r);
+    q.eta_r = 0.0;
+    q.f = 0.0;
+    return q;
+  }
   static constexpr Expectation expected{Objectivity::always, true, Response::elastic_plastic, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::total;
   // M_m = μ_r R* |F_n|: μ_r = t.mu_r. The stiffness is the source's own, k_r = c k_n μ_r² R*²

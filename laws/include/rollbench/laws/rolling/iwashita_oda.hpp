@@ -48,6 +48,7 @@ struct IwashitaOda {
   static State swapped(const State& s) { return {-s.M}; }
 
   static constexpr std::string_view label = "";
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
   static constexpr Expectation expected{Objectivity::always, true, Response::elastic_plastic, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::elastic;
   // M_m = α r N = t.M_m(): α = μ_r R*/r (r = 2 R_i R_j/(R_i + R_j)); the stiffness is the source's

@@ -13,6 +13,7 @@ struct NoRolling {
   using Params = NoParams;
   struct State {};
   static constexpr std::string_view label = "";
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
   static constexpr Expectation expected{Objectivity::always, false, Response::free, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::none;
   static Params with_strength(const StrengthTarget&) { return {}; }

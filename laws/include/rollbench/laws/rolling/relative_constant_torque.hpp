@@ -41,6 +41,7 @@ struct RelativeConstantTorque {
   // i ↔ j: the torque on the new i is the old q_j = −q_i
   static State swapped(const State& s) { return {-1.0 * s.q_prev}; }
   static constexpr std::string_view label = "M3";
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
   static constexpr Expectation expected{Objectivity::always, false, Response::constant_torque, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::total;
   // a friction length: μ'_r |F_n| = t.M_m(); the limit from the total force

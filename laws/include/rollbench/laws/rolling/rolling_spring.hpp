@@ -165,6 +165,11 @@ struct LudingSpring : RollingSpringOn<&rolling_velocity_luding> {
       "v_r = −R* n × ω_rel; f_r = −k_r ξ_r − γ_r v_r, |f_r| ≤ μ_r F_lim; q_i = R* n × f_r", "xi_r: rolling spring, m",
       "objective, static state, parallelogram; ledger closes to O(Δt)"};
   static constexpr std::string_view label = "M5";
+  // LAMMPS pair granular `rolling sds k_roll gamma_roll mu_roll` is this law on v_r^L with
+  // k_r = k_roll, mu_r = mu_roll; LAMMPS takes R* from the radii and its limit from |F_n|
+  // (total), rollbench R* from the lever arms a = R − δ/2 and the limit from F_lim (elastic).
+  static constexpr std::array engine_counterparts{EngineCounterpart{"lammps", "rolling sds"}};
+  static Params for_engine(const EngineRolling& e) { return {e.k_r, 0.0, e.mu_r, e.mu_r}; }
   static constexpr Expectation expected{Objectivity::always, true, Response::elastic_plastic, Passivity::always};
   LoopForm loop_form(const PairPoint& pp, const PairMotion&) const { return spring_loop_form(pp, 1.0); }
   LudingSpring() = default;
@@ -180,6 +185,7 @@ struct KuhnBagiSpring : RollingSpringOn<&rolling_velocity_kuhn_bagi> {
       "**M4 = Kuhn–Bagi is this project's reading**; objective; **measured**: energy ledger "
       "defect ∫f_r·(v_r^KB − v_r^L)dt under sliding of unequal radii"};
   static constexpr std::string_view label = "M4";
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
   static constexpr Expectation expected{Objectivity::always, true, Response::elastic_plastic, Passivity::always};
   // v_r^KB = v_r^L + (a_j − a_i)/(2(a_i + a_j)) v_t: a sliding displacement u of the contact loads
   // the spring by (a_j − a_i)/(2(a_i + a_j)) u, |q_i| by k_r R* times that
@@ -205,6 +211,7 @@ struct ContactPointSpring : RollingSpringOn<&rolling_velocity_contact_point, tru
       "reading, R* n × f_r on v_r^CP, is M5 with k_r doubled and an open ledger (v_r^CP = 2 "
       "v_r^L)"};
   static constexpr std::string_view label = "";
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
   static constexpr Expectation expected{Objectivity::equal_radii, true, Response::elastic_plastic, Passivity::always};
   LoopForm loop_form(const PairPoint& pp, const PairMotion& m) const { return spring_loop_form(pp, m.kappa_cp); }
   ContactPointSpring() = default;

@@ -40,6 +40,7 @@ struct SpinTorqueElasticForce {
   // i ↔ j: the particles' torques change places
   static State swapped(const State& s) { return {s.q_j, s.q_i}; }
   static constexpr std::string_view label = "M2";
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
   static constexpr Expectation expected{Objectivity::never, false, Response::constant_torque, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::elastic;
   // a friction length: μ'_r |F_n^el| = t.M_m() (elastic and total force taken equal)

@@ -42,6 +42,7 @@ struct SpinTorqueTotalForce {
   // i ↔ j: the particles' torques change places
   static State swapped(const State& s) { return {s.q_j, s.q_i}; }
   static constexpr std::string_view label = "M1";
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
   static constexpr Expectation expected{Objectivity::never, false, Response::constant_torque, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::total;
   // lever R_i: μ_r R_i F_n = t.M_m() (R_i = 2 R* at equal radii)

@@ -35,6 +35,7 @@ struct ViscousTorque {
   };
   struct State {};
   static constexpr std::string_view label = "";
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
   static constexpr Expectation expected{Objectivity::equal_radii, false, Response::viscous, Passivity::not_for_unequal_pairs};
   static constexpr LimitForce limit_force = LimitForce::total;
   // no maximum torque: the torque on i turning alone at t.omega_c, μ_r R* |F_n| a_i ω_c, is t.M_m()
