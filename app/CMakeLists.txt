@@ -22,4 +22,9 @@ if(BUILD_TESTING)
   if(ROLLBENCH_SANITIZE)
     set_tests_properties(cli_robustness PROPERTIES ENVIRONMENT "ROLLBENCH_ASAN=1")
   endif()
+  # a small sweep killed with SIGKILL at three points and resumed equals the uninterrupted one
+  # byte for byte, wall times aside (app/tests/kill_resume.sh; about a minute)
+  add_test(NAME cli_kill_resume
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/kill_resume.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_work)
+  set_tests_properties(cli_kill_resume PROPERTIES LABELS "robustness;cli" TIMEOUT 900)
 endif()

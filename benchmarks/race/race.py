@@ -990,7 +990,9 @@ def main(argv=None) -> int:
     r = sub.add_parser("run")
     r.add_argument("--out", default="out/bench/race")
     r.add_argument("--work", default=None)
-    r.add_argument("--rollbench", default=None, help="path of the rollbench executable")
+    r.add_argument("--rollbench", default=None,
+                   help="path of the rollbench race driver (the build's benchmarks/rollbench_race; relative to the "
+                        "current folder)")
     r.add_argument("--pairs", type=int, default=3)
     r.add_argument("--threads", default="1,2")
     r.add_argument("--cases", default="3d_rolling,3d_norolling,2d_rolling")
@@ -1008,6 +1010,8 @@ def main(argv=None) -> int:
         return 0
     if a.pairs < 1:
         raise SystemExit("race: --pairs must be >= 1")
+    if a.rollbench:  # the driver runs from the work folder: a relative path is taken from here
+        a.rollbench = str(Path(a.rollbench).resolve())
     return race(a)
 
 
