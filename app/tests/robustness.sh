@@ -256,6 +256,8 @@ touch afile
 "$RB" sweep --print-preset tiny | sed 's/"luding_spring"/"no_such_law"/' >p_law.json
 row sweep_preset_unknown 6-message 2 "'no_such'|quick" "-" "$RB sweep --preset no_such --out pu --quiet"
 row sweep_preset_law_unknown 6-message 2 "p_law.json|'no_such_law'" "pl/plan.json" "$RB sweep --preset p_law.json --out pl --quiet"
+"$RB" sweep --print-preset tiny | python3 -c "import json, sys; p = json.load(sys.stdin); p['psds'] = []; print(json.dumps(p))" >p_nopsd.json
+row sweep_preset_no_psds 6-message 2 "p_nopsd.json|'psds' = []" "pn/plan.json" "$RB sweep --preset p_nopsd.json --out pn --quiet"
 row sweep_shard_zero 3-number 2 "--shard '0/2'|1 <= K <= N" "-" "$RB sweep --preset tiny --shard 0/2 --out s0 --quiet"
 row sweep_shard_text 3-number 2 "--shard 'a/b'|whole number" "-" "$RB sweep --preset tiny --shard a/b --out s0 --quiet"
 row sweep_cases_file_missing 6-message 2 "no_such.txt" "-" "$RB sweep --preset tiny --cases no_such.txt --out s1 --quiet"

@@ -15,9 +15,9 @@ target_link_libraries(assemblies_robustness_tests PRIVATE rollbench_assemblies r
 add_test(NAME assemblies_robustness COMMAND assemblies_robustness_tests)
 set_tests_properties(assemblies_robustness PROPERTIES LABELS "robustness;assemblies" TIMEOUT 600)
 
-# The case-reader fuzzer (fuzz_case_reader.cpp): mutated case files through the JSON readers,
+# The case-reader fuzzer (fuzz_case_reader.cpp): mutated case files and presets through the JSON readers,
 # a fixed number of iterations here; longer on demand (`fuzz_case_reader --iterations N --seed S`).
 add_executable(fuzz_case_reader fuzz_case_reader.cpp)
-target_link_libraries(fuzz_case_reader PRIVATE rollbench_assemblies rollbench_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_case_reader PRIVATE rollbench_sweep rollbench_assemblies rollbench_warnings nlohmann_json::nlohmann_json)
 add_test(NAME fuzz_case_reader COMMAND fuzz_case_reader --iterations 20000 --seed 1)
 set_tests_properties(fuzz_case_reader PROPERTIES LABELS "robustness;fuzz;assemblies" TIMEOUT 600)

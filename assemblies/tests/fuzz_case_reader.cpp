@@ -1,13 +1,16 @@
-// rollbench case-reader fuzzer: mutated case files through the JSON readers of `rollbench run`
-// and of the sweep (case_config_from_json, prep_config_from_json, model_spec_from_json).
+// rollbench case-reader fuzzer: mutated case files and sweep presets through the JSON readers of
+// `rollbench run` and `rollbench sweep` (case_config_from_json, prep_config_from_json,
+// model_spec_from_json, preset_from_json).
 //
-// Start: a valid document, {"prepare": to_json(PrepConfig{}), "case": to_json(CaseConfig{})}.
+// Start: two valid documents, a case file {"prepare": to_json(PrepConfig{}), "case":
+// to_json(CaseConfig{...})} and the decisive preset; iterations alternate between them.
 // Each iteration applies 1–3 mutations at random places of the tree (a value replaced by a value
 // of another type or an extreme one: ±1e308, 4294967496, 2.7, −1, 1e-300, "", "two", [],
 // {}, null, true; a key removed; an unknown key added; a key renamed by one letter; a law name
 // replaced), or, in one iteration out of eight, one byte of the serialised text changed and the
 // text parsed again. What it asserts (a violation is a finding, and the exit code is 1):
-//   - the readers either return or throw InputError / ParameterError — never another exception
+//   - the readers either return or throw an input error (std::invalid_argument: InputError,
+//     ParameterError, the preset reader's errors) — never another exception
 //     (a raw JSON library error, std::out_of_range, std::bad_alloc), never a crash (the
 //     sanitizer build catches undefined behaviour and bad memory accesses);
 //   - an error names the key that was changed (quoted, or as a whole word: "case.model: ...",
@@ -22,14 +25,18 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "rollbench/assemblies/assemblies.hpp"
+#include "rollbench/assemblies/fields.hpp"
 #include "rollbench/assemblies/json_config.hpp"
+#include "rollbench/sweep/plan.hpp"
 
 namespace {
 
@@ -152,34 +159,50 @@ bool names_a_change(const std::vector<Mutation>& ms, const std::string& msg) {
   return !checked;
 }
 
-// Read the document as `rollbench run` does (prepare and case), and check what comes back.
-void read_and_check(const json& doc, const std::vector<Mutation>& ms, std::uint64_t seed, long it, Tally& t) {
-  std::string what;
-  for (const auto& m : ms) what += (what.empty() ? "" : "; ") + m.what;
+// A kind of document and its reader: `read` returns the document as the reader understood it
+// (written back by the code's own to_json), or throws.
+struct DocumentKind {
+  const char* name;
+  json base;
+  json (*read)(const json& doc);
+};
+
+// A case file as `rollbench run` reads it (its prepare and case sections; the other sections
+// are files, tested by robustness.sh); an accepted one also validates.
+json read_case_file(const json& doc) {
+  if (!doc.is_object()) throw ra::InputError("case file: not a JSON object");
+  for (const auto& [k, v] : doc.items())
+    if (k != "prepare" && k != "case") throw ra::InputError("case file: unknown key '" + k + "'");
+  ra::PrepConfig prep;
+  ra::CaseConfig cs;
+  if (doc.contains("prepare")) prep = ra::prep_config_from_json(doc.at("prepare"));
+  if (doc.contains("case")) cs = ra::case_config_from_json(doc.at("case"));
+  prep.validate();
+  cs.validate();
+  return json{{"prepare", ra::to_json(prep)}, {"case", ra::to_json(cs)}};
+}
+
+// A sweep preset as `rollbench sweep --preset FILE.json` reads it.
+json read_preset(const json& doc) {
+  const rollbench::sweep::Preset p = rollbench::sweep::preset_from_json(doc.dump(), "preset file 'fuzz.json'");
+  return ra::fields_to_json<rollbench::sweep::Preset, json>(p);
+}
+
+// Read the document, and check what comes back: an accepted document reads back to itself; a
+// refused one is refused with an input error (std::invalid_argument: InputError, ParameterError
+// and the preset reader's errors) that names a change.
+void read_and_check(const DocumentKind& kind, const json& doc, const std::vector<Mutation>& ms, std::uint64_t seed,
+                    long it, Tally& t) {
+  std::string what = std::string(kind.name) + ": ";
+  for (const auto& m : ms) what += (what.back() == ' ' ? "" : "; ") + m.what;
   try {
-    if (!doc.is_object()) throw ra::InputError("case file: not a JSON object");
-    for (const auto& [k, v] : doc.items())
-      if (k != "prepare" && k != "case") throw ra::InputError("case file: unknown key '" + k + "'");
-    ra::PrepConfig prep;
-    ra::CaseConfig cs;
-    if (doc.contains("prepare")) prep = ra::prep_config_from_json(doc.at("prepare"));
-    if (doc.contains("case")) cs = ra::case_config_from_json(doc.at("case"));
+    const json again = kind.read(doc);
     ++t.accepted;
-    // accepted: it validates, and it survives writing and reading back unchanged
-    prep.validate();
-    cs.validate();
-    const json again{{"prepare", ra::to_json(prep)}, {"case", ra::to_json(cs)}};
-    const json twice{{"prepare", ra::to_json(ra::prep_config_from_json(again.at("prepare")))},
-                     {"case", ra::to_json(ra::case_config_from_json(again.at("case")))}};
-    if (again != twice) finding(t, seed, it, what, "an accepted document does not read back to itself");
-  } catch (const ra::InputError& e) {
+    if (kind.read(again) != again) finding(t, seed, it, what, "an accepted document does not read back to itself");
+  } catch (const std::invalid_argument& e) {
     ++t.refused;
     const std::string msg = e.what();
     if (!names_a_change(ms, msg)) finding(t, seed, it, what, "error names none of the changed keys: " + msg);
-  } catch (const rollbench::ParameterError& e) {
-    ++t.refused;
-    const std::string msg = e.what();
-    if (!names_a_change(ms, msg)) finding(t, seed, it, what, "law parameter error names none of the changed keys: " + msg);
   } catch (const std::exception& e) {
     finding(t, seed, it, what, std::string("an exception that is not an input error: ") + e.what());
   }
@@ -219,16 +242,22 @@ int main(int argc, char** argv) {
   base_case.inertial_number = 0.01;  // the default case sets no rate (exactly one of two is required)
   base_case.model.rolling = "epsd";  // a law with parameters, so that law parameters are mutated too
   base_case.model.rolling_params = {{"mu_r", 0.1}, {"c", 2.25}};
-  const json base{{"prepare", ra::to_json(ra::PrepConfig{})}, {"case", ra::to_json(base_case)}};
+  const DocumentKind kinds[] = {
+      {"case file", json{{"prepare", ra::to_json(ra::PrepConfig{})}, {"case", ra::to_json(base_case)}}, &read_case_file},
+      {"preset", ra::fields_to_json<rollbench::sweep::Preset, json>(rollbench::sweep::make_preset("decisive")),
+       &read_preset}};
   Tally t;
-  read_and_check(base, {}, seed, -1, t);  // the start must be accepted
-  if (t.accepted != 1) {
-    std::printf("fuzz_case_reader: the valid starting document was refused\n");
-    return 1;
+  for (const auto& kind : kinds) {
+    read_and_check(kind, kind.base, {}, seed, -1, t);  // the start must be accepted
+    if (t.findings > 0 || t.refused > 0) {
+      std::printf("fuzz_case_reader: the valid starting %s was refused\n", kind.name);
+      return 1;
+    }
   }
   for (long it = 0; it < iterations; ++it) {
     Rng rng(seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(it));
-    json doc = base;
+    const DocumentKind& kind = kinds[static_cast<std::size_t>(it) % std::size(kinds)];
+    json doc = kind.base;
     std::vector<Mutation> ms;
     if (pick(rng, 8) == 0) {
       // one byte of the text changed: the parser refuses it, or it is a document the readers check
@@ -238,8 +267,10 @@ int main(int argc, char** argv) {
       text[at] = static_cast<char>(pick(rng, 95) + 32);
       try {
         doc = json::parse(text);
-      } catch (const json::parse_error&) {
-        ++t.parse_errors;  // `rollbench run` reports this as "case file '...' is not valid JSON"
+      } catch (const json::exception&) {
+        // a syntax error or a number out of range (1e999): the readers' callers report either as
+        // "... is not valid JSON (...)" naming the file (cmd_run.cpp, plan.cpp, io.cpp)
+        ++t.parse_errors;
         continue;
       }
       const std::size_t from = at < 40 ? 0 : at - 40;
@@ -250,10 +281,10 @@ int main(int argc, char** argv) {
       const std::size_t n = 1 + pick(rng, 3);
       for (std::size_t k = 0; k < n; ++k) ms.push_back(mutate(rng, doc));
     }
-    read_and_check(doc, ms, seed, it, t);
+    read_and_check(kind, doc, ms, seed, it, t);
   }
   std::printf("fuzz_case_reader: seed %llu, %ld iterations: %ld accepted, %ld refused with an input error, "
               "%ld refused by the JSON parser, %ld findings\n",
-              static_cast<unsigned long long>(seed), iterations, t.accepted - 1, t.refused, t.parse_errors, t.findings);
+              static_cast<unsigned long long>(seed), iterations, t.accepted - 2, t.refused, t.parse_errors, t.findings);
   return t.findings == 0 ? 0 : 1;
 }

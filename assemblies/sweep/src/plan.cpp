@@ -230,7 +230,7 @@ void validate(const Preset& p) { ra::validate_fields(p, "sweep plan"); }
 void Preset::check(std::string_view what) const {
   const Preset& p = *this;
   const std::string w(what);
-  if (p.models.empty()) throw std::invalid_argument(w + ": no models");
+  if (p.models.empty()) throw std::invalid_argument(w + ": 'models' = [] is not allowed; allowed: one rolling law or more");
   auto check_model = [&w](const std::string& m) {
     const ModelEntry e = parse_model(m);
     if (!RollingLaws::contains(e.law))
@@ -249,15 +249,15 @@ void Preset::check(std::string_view what) const {
     const DtProbe& d = p.dt_probes[k];
     const std::string f = w + " dt_probes[" + std::to_string(k) + "]";
     ra::validate_fields(d, f);
-    if (d.models.empty()) throw std::invalid_argument(f + " has no models");
+    if (d.models.empty()) throw std::invalid_argument(f + ": 'models' = [] is not allowed; allowed: one rolling law or more");
     for (const auto& m : d.models) check_model(m);
   }
   if (!NormalLaws::contains(p.normal_law))
     throw std::invalid_argument(w + ": 'normal_law' = '" + p.normal_law + "' is not allowed; allowed " +
                                 NormalLaws::names_joined());
-  if (p.states.empty()) throw std::invalid_argument(w + ": no initial states");
+  if (p.states.empty()) throw std::invalid_argument(w + ": 'states' = [] is not allowed; allowed: one initial state or more");
   for (const auto& s : p.states) ra::validate_fields(s, w + " state " + s.name);
-  if (p.psds.empty()) throw std::invalid_argument(w + ": no size distributions");
+  if (p.psds.empty()) throw std::invalid_argument(w + ": 'psds' = [] is not allowed; allowed: one size distribution or more");
   for (const auto& d : p.psds) ra::validate_fields(d, w + " psd " + d.name);
   require(p.inertial_numbers.size() >= 2, w, "inertial_numbers (count)", static_cast<double>(p.inertial_numbers.size()), ">= 2");
   for (std::size_t i = 0; i < p.inertial_numbers.size(); ++i) {

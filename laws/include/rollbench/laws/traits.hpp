@@ -12,10 +12,10 @@
 // and every rolling law (`RollingLawTraits`) its response to an imposed relative rotation of a
 // pair, from its equations (the closed form the battery's sphere–sphere protocols compare with):
 //   LoopForm loop_form(const PairPoint&, const PairMotion&) const;
-// so that adding a law is its header and one registry entry: nothing outside them names it.
-// and the engine laws it stands for (empty for most; with `for_engine` when not empty):
+// and the engine laws it computes (an empty list for most; `for_engine` when not empty):
 //   static constexpr std::array<EngineCounterpart, N> engine_counterparts;
 //   static Params for_engine(const EngineRolling&);
+// so that adding a law is its header and one registry entry: nothing outside them names it.
 // Every normal law (`NormalLawTraits`) sets itself up for a reference contact:
 //   static Params with_stiffness(const NormalTarget&);      // parameters for a given stiffness
 //
