@@ -5,6 +5,11 @@ target_link_libraries(assemblies_tests PRIVATE rollbench_assemblies rollbench_wa
 rollbench_solver_codegen(assemblies_tests)
 add_test(NAME assemblies_solver COMMAND assemblies_tests --gtest_filter=-*Slow*)
 set_tests_properties(assemblies_solver PROPERTIES LABELS assemblies TIMEOUT 600)
+if(ROLLBENCH_SANITIZE)
+  # ~80 s in the Release build; the sanitizer build runs the laws off the fast path through the
+  # per-contact switch, under AddressSanitizer: several times longer
+  set_tests_properties(assemblies_solver PROPERTIES TIMEOUT 2400)
+endif()
 add_test(NAME assemblies_mu_slow COMMAND assemblies_tests --gtest_filter=*Slow*)
 set_tests_properties(assemblies_mu_slow PROPERTIES LABELS "assemblies;slow" TIMEOUT 1200)
 

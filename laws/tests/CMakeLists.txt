@@ -28,11 +28,15 @@ if(ROLLBENCH_BUILD_APP)
     COMMAND ${CMAKE_COMMAND} -DROLLBENCH=$<TARGET_FILE:rollbench> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_laws.cmake)
   set_tests_properties(cli_laws_listing PROPERTIES LABELS properties TIMEOUT 60)
 
-  # The README's law table is `rollbench laws --markdown` (generated from the headers).
-  add_test(NAME readme_law_table
-    COMMAND ${CMAKE_COMMAND} -DROLLBENCH=$<TARGET_FILE:rollbench> -DREADME=${PROJECT_SOURCE_DIR}/README.md
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_law_table.cmake)
-  set_tests_properties(readme_law_table PROPERTIES LABELS properties TIMEOUT 60)
+  # The README's law table is `rollbench laws --markdown` (generated from the headers). Not in
+  # the sanitizer build: its fast-path column is that build's one loop (ROLLBENCH_MINIMAL_FAST_PATH),
+  # not the README's; the main build checks the table.
+  if(NOT ROLLBENCH_SANITIZE)
+    add_test(NAME readme_law_table
+      COMMAND ${CMAKE_COMMAND} -DROLLBENCH=$<TARGET_FILE:rollbench> -DREADME=${PROJECT_SOURCE_DIR}/README.md
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_law_table.cmake)
+    set_tests_properties(readme_law_table PROPERTIES LABELS properties TIMEOUT 60)
+  endif()
 endif()
 
 # The law fuzzer (fuzz_laws.cpp): every registered law combination on random contacts with
