@@ -1,13 +1,13 @@
 # The verification battery (protocols, figures, verdicts, outputs) and its ctest assertions
 # (label `verification`).
 add_library(rollbench_verification STATIC src/law_table.cpp src/protocols_pair.cpp src/protocols_cycle.cpp
-  src/protocols_ball.cpp src/protocols_ss.cpp src/battery.cpp)
+  src/protocols_ball.cpp src/protocols_ss.cpp src/battery.cpp src/user_case.cpp)
 target_include_directories(rollbench_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rollbench_verification PUBLIC rollbench_singlecontact PRIVATE nlohmann_json::nlohmann_json
   rollbench_warnings)
 
 if(ROLLBENCH_BUILD_TESTS)
-  add_executable(verification_tests tests/verification_tests.cpp tests/sphere_sphere_tests.cpp)
+  add_executable(verification_tests tests/verification_tests.cpp tests/sphere_sphere_tests.cpp tests/user_case_tests.cpp)
   target_include_directories(verification_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(verification_tests PRIVATE rollbench_verification rollbench_warnings GTest::gtest_main)
   include(GoogleTest)

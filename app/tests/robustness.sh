@@ -267,6 +267,21 @@ row merge_no_shards 6-message cli "shards" "-" "$RB merge --preset tiny --out m2
 row report_out_is_a_file 2-write 2 "--out 'afile'|folder" "-" "$RB report --preset tiny --no-battery --out afile"
 row verify_unknown_protocol 6-message cli "no_such|hysteresis" "-" "$RB verify --law luding_spring --protocol no_such --out v1"
 row verify_out_is_a_file 2-write 2 "afile" "-" "$RB verify --law luding_spring --protocol hysteresis --out afile"
+# verify --params: a user's parameter file (docs/battery.md §F)
+printf '%s\n' '{"law": "epsd", "params": {"mu_r": 0.05, "eta_r": 0.3}, "radius": 0.002, "density": 2650, "k_n": 5e4}' >up_good.json
+printf '%s\n' '{"law": "epsd", "mu": -0.2}' >up_mu.json
+printf '%s\n' '{"law": "epsd", "params": {"mu_r": -1}}' >up_mur.json
+printf '%s\n' '{"law": "epsd", "radius": 0.002, "density": 2650, "k_n": 5e4, "dt": 1e-4}' >up_dt.json
+printf '%s\n' '{"law": "epsd", "densty": 2650}' >up_key.json
+printf '%s\n' '{"law": "epsd"' >up_trunc.json
+row verify_params_runs 6-message 0 "effective mu_r = M_max/(a F_n) = 0.05|params.json" "-" "$RB verify --params up_good.json --protocol ball_stop --out vp_good && test -s vp_good/params.json"
+row verify_params_mu 3-number cli "up_mu.json|'mu' = -0.2|> 0" "vp_mu/verdicts.json" "$RB verify --params up_mu.json --out vp_mu"
+row verify_params_law_range 3-number cli "up_mur.json|mu_r|-1|[0, inf)" "vp_mur/verdicts.json" "$RB verify --params up_mur.json --out vp_mur"
+row verify_params_dt 3-number cli "'dt' = 0.0001|t_c/10" "vp_dt/verdicts.json" "$RB verify --params up_dt.json --out vp_dt"
+row verify_params_unknown_key 5-key cli "'densty'|unknown key|density" "vp_key/verdicts.json" "$RB verify --params up_key.json --out vp_key"
+row verify_params_truncated 4-reader cli "up_trunc.json|not a JSON document" "vp_tr/verdicts.json" "$RB verify --params up_trunc.json --out vp_tr"
+row verify_params_missing 6-message cli "no_such.json|cannot open" "-" "$RB verify --params no_such.json --out vp_no"
+row verify_params_with_law 6-message cli "--params|--law" "-" "$RB verify --params up_good.json --law epsd --out vp_both"
 row bench_pairs_text 3-number cli "--pairs|x" "-" "$RB bench --pairs x --out b1"
 row laws_unknown_kind 6-message cli "no_kind:epsd|rolling:epsd" "-" "$RB laws no_kind:epsd"
 

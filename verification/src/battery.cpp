@@ -14,6 +14,7 @@
 
 #include "internal.hpp"
 #include "rollbench/util/atomic_file.hpp"
+#include "rollbench/util/format.hpp"
 
 namespace rollbench::verification {
 
@@ -50,6 +51,73 @@ Group group_of(const std::string& p) {
 }
 }  // namespace
 
+namespace {
+void run_law(const LawCase& lc, const std::vector<std::string>& protocols, const CurveWriter& cw,
+             std::vector<VerdictRecord>& out) {
+  for (const auto& p : protocols) {
+    Recorder rec{&lc, p, &out};
+    if (!lc.build_error.empty()) {
+      rec.add("law construction", NAN, NAN, NAN, "", "fail", "harness: the table's parameters were rejected: " + lc.build_error,
+              true);
+      continue;
+    }
+    try {
+      switch (group_of(p)) {
+        case Group::pair: run_pair_protocol(p, lc, cw, out); break;
+        case Group::cycle: run_cycle_protocol(p, lc, cw, out); break;
+        case Group::ball: run_ball_protocol(p, lc, cw, out); break;
+        case Group::both:
+          run_cycle_protocol(p, lc, cw, out);
+          run_ball_protocol(p, lc, cw, out);
+          break;
+        case Group::ss: run_ss_protocol(p, lc, cw, out); break;
+      }
+    } catch (const std::exception& e) {
+      rec.add("protocol error", NAN, NAN, NAN, "", "fail", std::string("harness: ") + e.what(), true);
+    }
+  }
+}
+}  // namespace
+
+UserContact user_contact(const UserCase& u, const LawCase& lc) {
+  UserContact c;
+  c.ref = user_reference(u);
+  {
+    const ReferenceScope scope(c.ref);
+    c.probe = probe_law(lc);
+  }
+  if (lc.kind == LawKind::rolling && std::isfinite(c.probe.M_max) && c.probe.M_max > 0) {
+    c.ref.mu_r = c.probe.M_max / (c.ref.a() * c.ref.F_n());
+    c.mu_r_measured = true;
+    const ReferenceScope scope(c.ref);
+    c.probe = probe_law(lc);
+  }
+  return c;
+}
+
+std::string describe_user_contact(const UserCase& u) {
+  const LawCase lc = build_user_case(u);
+  const UserContact c = user_contact(u, lc);
+  const Reference& r = c.ref;
+  std::ostringstream o;
+  const auto f = [](double v) { return format_number(v, 4); };
+  o << "user case " << u.source << ": " << u.kind << " law '" << u.law << "'";
+  for (const auto& [k, v] : u.params) o << (k == u.params.begin()->first ? " (" : ", ") << k << " = " << f(v);
+  o << (u.params.empty() ? " (its defaults)" : ")") << "\n";
+  o << "  sphere R = " << f(r.R) << " m, rho = " << f(r.rho) << " kg/m^3, m = " << f(r.mass()) << " kg on a wall; k_n = " << f(r.k_n)
+    << " N/m, e = " << f(r.e) << ", k_t = " << f(r.k_t()) << " N/m, mu = " << f(r.mu) << ", g = " << f(r.g) << " m/s^2\n";
+  o << "  static overlap m g/k_n = " << f(r.delta0() / r.R) << " R, lever a = R - delta0 = " << f(r.a()) << " m, F_n = " << f(r.F_n())
+    << " N, t_c = " << f(r.t_contact()) << " s, ball runs at dt = " << f(r.ball_dt()) << " s = t_c/" << f(r.t_contact() / r.ball_dt())
+    << ", v0 = " << f(r.v0) << " m/s\n";
+  if (c.mu_r_measured)
+    o << "  the law's maximum torque at the wall M_max = " << f(c.probe.M_max) << " N*m: effective mu_r = M_max/(a F_n) = " << f(r.mu_r)
+      << " (the closed forms use it)\n";
+  else
+    o << "  the law has no finite torque limit here: the closed forms that need mu_r use the nominal " << f(r.mu_r) << "\n";
+  if (c.probe.k_ang > 0) o << "  initial angular stiffness " << f(c.probe.k_ang) << " N*m/rad\n";
+  return o.str();
+}
+
 std::vector<VerdictRecord> run_battery(const BatteryOptions& options) {
   const auto all_laws = law_names();
   for (const auto& n : options.laws)
@@ -61,31 +129,17 @@ std::vector<VerdictRecord> run_battery(const BatteryOptions& options) {
   const std::vector<std::string>& protocols = options.protocols.empty() ? protocol_names() : options.protocols;
   const CurveWriter cw(options.curve_dir.empty() ? "" : options.curve_dir);
   std::vector<VerdictRecord> out;
-  if (std::find(protocols.begin(), protocols.end(), "discrimination") != protocols.end()) run_kinematics_table(cw, out);
-  for (const LawCase& lc : build_cases(options.laws)) {
-    for (const auto& p : protocols) {
-      Recorder rec{&lc, p, &out};
-      if (!lc.build_error.empty()) {
-        rec.add("law construction", NAN, NAN, NAN, "", "fail", "harness: the table's parameters were rejected: " + lc.build_error,
-                true);
-        continue;
-      }
-      try {
-        switch (group_of(p)) {
-          case Group::pair: run_pair_protocol(p, lc, cw, out); break;
-          case Group::cycle: run_cycle_protocol(p, lc, cw, out); break;
-          case Group::ball: run_ball_protocol(p, lc, cw, out); break;
-          case Group::both:
-            run_cycle_protocol(p, lc, cw, out);
-            run_ball_protocol(p, lc, cw, out);
-            break;
-          case Group::ss: run_ss_protocol(p, lc, cw, out); break;
-        }
-      } catch (const std::exception& e) {
-        rec.add("protocol error", NAN, NAN, NAN, "", "fail", std::string("harness: ") + e.what(), true);
-      }
-    }
+  if (options.user) {
+    // the user's law alone, on the user's contact (the A2 kinematics table is law-independent: not rerun)
+    if (!options.laws.empty())
+      throw std::invalid_argument("a user parameter file names its own law ('" + options.user->law + "'); do not give laws as well");
+    const LawCase lc = build_user_case(*options.user);
+    const ReferenceScope scope(user_contact(*options.user, lc).ref);
+    run_law(lc, protocols, cw, out);
+    return out;
   }
+  if (std::find(protocols.begin(), protocols.end(), "discrimination") != protocols.end()) run_kinematics_table(cw, out);
+  for (const LawCase& lc : build_cases(options.laws)) run_law(lc, protocols, cw, out);
   return out;
 }
 

@@ -25,9 +25,13 @@ struct Reference {
   double k_n = 1e4;       // N/m
   double g = 9.81;        // m/s²
   double mu = 0.5;        // sliding friction
-  double mu_r = 0.1;      // nominal rolling friction the law table encodes
+  double mu_r = 0.1;      // nominal rolling friction the law table encodes (a user's law: measured, M_max/(a F_n))
   double v0 = 1.0;        // m/s
-  double k_t() const { return 2.0 / 7.0 * k_n; }  // equal normal and tangential frequencies (sphere)
+  double k_t_set = NAN;   // N/m; NaN: 2/7 k_n
+  double e = 0.5;         // normal restitution of the dynamic runs (ball on plane, sphere–sphere)
+  double dt_ball = NAN;   // s, Δt of the ball-on-plane runs; NaN: t_c/50
+  // equal normal and tangential frequencies (sphere) unless set
+  double k_t() const { return std::isnan(k_t_set) ? 2.0 / 7.0 * k_n : k_t_set; }
   double mass() const { return particle_mass_inertia(3, R, rho).mass; }
   double delta0() const { return mass() * g / k_n; }
   double a() const { return R - delta0(); }
@@ -36,12 +40,23 @@ struct Reference {
   double theta_ref() const { return mu_r * a() * F_n() / (2.25 * k_n * mu_r * mu_r * a() * a()); }
   double M_ref() const { return mu_r * a() * F_n(); }
   double t_contact() const { return kPi * std::sqrt(mass() / k_n); }
+  double ball_dt() const { return std::isnan(dt_ball) ? t_contact() / 50.0 : dt_ball; }
 };
 
-inline const Reference& ref() {
-  static const Reference r;
-  return r;
-}
+// The reference contact every protocol reads: docs/battery.md §0's, or a user's contact
+// (`rollbench verify --params`) while a ReferenceScope is alive. The battery is single-threaded.
+const Reference& ref();
+class ReferenceScope {
+ public:
+  explicit ReferenceScope(const Reference& r);
+  ~ReferenceScope();
+  ReferenceScope(const ReferenceScope&) = delete;
+  ReferenceScope& operator=(const ReferenceScope&) = delete;
+
+ private:
+  Reference r_;
+  const Reference* previous_;
+};
 
 // One row of the per-law data table (law_table.cpp).
 struct LawSetup {
@@ -72,13 +87,15 @@ struct LawCase {
     auto it = setup->expected.find(protocol);
     return it == setup->expected.end() ? "" : it->second;
   }
-  const std::map<std::string, double>& params() const {
-    static const std::map<std::string, double> none;
-    return setup ? setup->params : none;
-  }
+  // the parameters the law was built with (the table's, or a user's)
+  std::map<std::string, double> param_values;
+  const std::map<std::string, double>& params() const { return param_values; }
 };
 
 std::vector<LawCase> build_cases(const std::vector<std::string>& names);
+// The user's law of `verify --params` with the user's parameters (quasi-static and ball runs
+// alike: the user's damping is the user's); its expectations are the law's traits' (find_setup).
+LawCase build_user_case(const UserCase& user);
 
 // The reference normal and tangential laws (linear spring–dashpot, Coulomb slider).
 struct ContactChoice {
@@ -152,6 +169,19 @@ struct Probe {
   double torque_scale = 0;  // M_max if finite, else the reference M_m
 };
 Probe probe_law(const LawCase& lc);
+
+// The contact of a user's file (user_case.cpp) as the battery's reference; its μ_r is the
+// nominal 0.1 until the law has been probed (user_contact).
+Reference user_reference(const UserCase& u);
+// The user's contact with μ_r = the law's measured maximum torque at the wall / (a F_n) (a
+// rolling law with a finite limit; otherwise the nominal μ_r, which then only sets the
+// amplitude basis of the loops), and that probe.
+struct UserContact {
+  Reference ref;
+  Probe probe;
+  bool mu_r_measured = false;
+};
+UserContact user_contact(const UserCase& u, const LawCase& lc);
 
 // Residual motion of a body that should be at rest, measured at Δt and Δt/2 (docs/battery.md §B):
 // chatter of a law without a static state scales with Δt (RMS ratio ≈ 2); an elastic law without

@@ -20,6 +20,16 @@
 #include "rollbench/util/format.hpp"
 
 namespace rollbench::verification {
+
+namespace {
+const Reference kBatteryReference{};
+const Reference* active_reference = &kBatteryReference;
+}  // namespace
+
+const Reference& ref() { return *active_reference; }
+ReferenceScope::ReferenceScope(const Reference& r) : r_(r), previous_(active_reference) { active_reference = &r_; }
+ReferenceScope::~ReferenceScope() { active_reference = previous_; }
+
 namespace {
 
 // Rolling pseudo-force stiffness whose angular stiffness k_r R*² is the EPSD worked example's.
@@ -118,7 +128,11 @@ std::vector<LawSetup> make_table() {
 }  // namespace
 
 const LawSetup* find_setup(std::string_view law, LawKind kind) {
-  static const std::vector<LawSetup> table = make_table();
+  // the table is the battery's reference contact's, whichever contact is active when it is first read
+  static const std::vector<LawSetup> table = [] {
+    const ReferenceScope battery{Reference{}};
+    return make_table();
+  }();
   for (const auto& s : table)
     if (s.law == law && s.kind == kind) return &s;
   return nullptr;
@@ -132,6 +146,7 @@ std::vector<LawCase> build_cases(const std::vector<std::string>& names) {
     lc.kind = kind;
     lc.setup = find_setup(n, kind);
     std::map<std::string, double> p = lc.setup ? lc.setup->params : std::map<std::string, double>{};
+    lc.param_values = p;
     std::map<std::string, double> pd = p;
     if (lc.setup)
       for (const auto& [k, v] : lc.setup->damped) pd[k] = v;
@@ -153,6 +168,19 @@ std::vector<LawCase> build_cases(const std::vector<std::string>& names) {
   for (const auto& n : TwistingLaws::names())
     if (names.empty() || std::find(names.begin(), names.end(), n) != names.end()) add(n, LawKind::twisting);
   return out;
+}
+
+LawCase build_user_case(const UserCase& user) {
+  LawCase lc;
+  lc.name = user.law;
+  lc.kind = user.kind == "twisting" ? LawKind::twisting : LawKind::rolling;
+  lc.setup = find_setup(lc.name, lc.kind);
+  if (!lc.setup) throw std::invalid_argument(user.source + ": unknown " + user.kind + " law '" + user.law + "'");
+  lc.param_values = user.params;
+  // the user's parameters were validated when the file was read (read_user_case)
+  if (lc.kind == LawKind::rolling) lc.rolling = lc.rolling_damped = RollingLaws::make(lc.name, lc.param_values);
+  else lc.twisting = lc.twisting_damped = TwistingLaws::make(lc.name, lc.param_values);
+  return lc;
 }
 
 Probe probe_law(const LawCase& lc) {

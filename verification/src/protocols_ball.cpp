@@ -26,12 +26,12 @@ BallConfig ball_config(bool disk, double beta = 0) {
   c.beta = beta;
   const Body b = disk ? make_disk({}, r.R, r.rho) : make_sphere({}, r.R, r.rho);
   c.delta0 = b.m * r.g * std::cos(beta) / r.k_n;  // static overlap
-  c.dt = r.t_contact() / 50.0;
+  c.dt = r.ball_dt();
   return c;
 }
 ContactChoice ball_contact() {
   ContactChoice c;
-  c.e = 0.5;
+  c.e = ref().e;
   return c;
 }
 // rolling deceleration factor: 5/7 sphere, 2/3 disk (docs/battery.md §B)

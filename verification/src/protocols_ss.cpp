@@ -328,7 +328,7 @@ void energy_ss(const LawCase& lc, Recorder& rec) {
 // Dynamics: i on a fixed sphere j under gravity, or a free pair.
 ContactChoice dyn_contact() {
   ContactChoice c;
-  c.e = 0.5;
+  c.e = ref().e;
   return c;
 }
 // A fixed support of radius R: a body of infinite mass and inertia that never moves (kinematics.hpp).

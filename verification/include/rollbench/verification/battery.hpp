@@ -16,6 +16,9 @@
 // Units: SI; each figure's unit is in its record.
 #pragma once
 
+#include <cmath>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,10 +39,45 @@ struct VerdictRecord {
   bool headline = false; // the record shown in the law × protocol table
 };
 
+// A user's parameter set (`rollbench verify --params FILE`, docs/battery.md §F): one law with
+// the user's coefficients, put on the user's contact: a sphere of the user's radius and density
+// on a wall, the linear normal law (k_n, restitution), the Coulomb slider (k_t, mu), gravity,
+// launch speed and the ball runs' Δt. The file's keys are these names; the law's parameters are
+// the names `rollbench laws NAME` shows. Everything but `law` has the battery's default (§0).
+struct UserCase {
+  std::string source;            // the file it was read from (for messages)
+  std::string law;               // registry name
+  std::string kind = "rolling";  // "rolling" or "twisting"
+  std::map<std::string, double> params;  // the law's parameters, by name (defaults for the rest)
+  double radius = 0.01;          // m
+  double density = 2500;         // kg/m³
+  double k_n = 1e4;              // N/m
+  double k_t = NAN;              // N/m; NaN: 2/7 k_n
+  double mu = 0.5;               // sliding friction coefficient
+  double restitution = 0.5;      // normal restitution of the dynamic runs
+  double gravity = 9.81;         // m/s²
+  double v0 = 1.0;               // m/s, launch speed of the ball runs
+  double dt = NAN;               // s, Δt of the ball runs; NaN: t_c/50 with t_c = π sqrt(m/k_n)
+};
+
+// Reads and validates a user parameter file (JSON). Throws std::invalid_argument naming the
+// file, the key, the value and what is allowed (unknown keys, a law that does not exist, a
+// law parameter out of its range, a Δt above t_c/10, ...).
+UserCase read_user_case(const std::string& path);
+// The same, from a JSON text (`source` names it in messages).
+UserCase parse_user_case(const std::string& text, const std::string& source);
+// The validated case as JSON, every default written out (params.json of a --params run).
+std::string user_case_json(const UserCase& user);
+
+// What the battery will run for a user's case, as printed before the table: the contact
+// (mass, static overlap, lever, contact time, Δt) and the law's measured limit and stiffness.
+std::string describe_user_contact(const UserCase& user);
+
 struct BatteryOptions {
   std::vector<std::string> laws;       // empty: every rolling and twisting law
   std::vector<std::string> protocols;  // empty: every protocol
   std::string curve_dir;               // where the protocols write their curve CSVs (empty: none)
+  std::optional<UserCase> user;        // set: run the user's law on the user's contact only (laws must be empty)
 };
 
 // Every protocol name, in battery order.
