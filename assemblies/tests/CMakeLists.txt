@@ -26,3 +26,9 @@ add_executable(fuzz_case_reader fuzz_case_reader.cpp)
 target_link_libraries(fuzz_case_reader PRIVATE rollbench_sweep rollbench_assemblies rollbench_warnings nlohmann_json::nlohmann_json)
 add_test(NAME fuzz_case_reader COMMAND fuzz_case_reader --iterations 20000 --seed 1)
 set_tests_properties(fuzz_case_reader PROPERTIES LABELS "robustness;fuzz;assemblies" TIMEOUT 600)
+
+# The micro-structure measures on constructed contact sets with known answers (fabric.hpp).
+add_executable(fabric_tests fabric_tests.cpp)
+target_link_libraries(fabric_tests PRIVATE rollbench_assemblies rollbench_warnings GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(fabric_tests PROPERTIES LABELS "assemblies;fabric" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
