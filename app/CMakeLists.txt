@@ -1,6 +1,6 @@
 # The thin command-line front end. Each command lives in its own cmd_*.cpp; the work is done by
 # the module libraries it links.
-add_executable(rollbench main.cpp cmd_laws.cpp cmd_verify.cpp cmd_run.cpp cmd_sweep.cpp cmd_merge.cpp cmd_report.cpp cmd_bench.cpp)
+add_executable(rollbench main.cpp cmd_laws.cpp cmd_verify.cpp cmd_run.cpp cmd_sweep.cpp cmd_merge.cpp cmd_report.cpp cmd_bench.cpp cmd_fabric.cpp)
 target_link_libraries(rollbench PRIVATE rollbench::laws rollbench_warnings CLI11::CLI11
   rollbench_verification rollbench_assemblies rollbench_sweep rollbench_benchreport)
 # `rollbench report` shows the committed decisive results (results/seed000/) of this source tree
@@ -27,4 +27,9 @@ if(BUILD_TESTING)
   add_test(NAME cli_kill_resume
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/kill_resume.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_work)
   set_tests_properties(cli_kill_resume PROPERTIES LABELS "robustness;cli" TIMEOUT 900)
+  # the micro-structure outputs of a small shear run: fabric.csv follows the solver's rows and
+  # counts, the snapshot's contact file is measured as the run's last row (app/tests/fabric_cli.sh)
+  add_test(NAME cli_fabric
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/fabric_cli.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/fabric_cli_work)
+  set_tests_properties(cli_fabric PROPERTIES LABELS "assemblies;cli;fabric" TIMEOUT 300)
 endif()

@@ -31,7 +31,7 @@ using nlohmann::json;
 namespace ra = rollbench::assemblies;
 
 struct RunOptions {
-  std::string case_file, write_lammps, read_lammps, out_csv, out_json, out_units, boundary = "lees_edwards";
+  std::string case_file, write_lammps, read_lammps, out_csv, out_json, out_units, out_fabric, boundary = "lees_edwards";
   int dim = 3, threads = 0;
 };
 
@@ -157,7 +157,7 @@ void run(const RunOptions& o) {
       throw ra::InputError("case file: unknown key '" + k + "'; valid: sample, prepare, lammps_data, case, output");
   if (j.contains("sample")) check_section(j.at("sample"), "sample", {"file"});
   if (j.contains("lammps_data")) check_section(j.at("lammps_data"), "lammps_data", {"file", "dim", "boundary"});
-  if (j.contains("output")) check_section(j.at("output"), "output", {"curve_csv", "result_json"});
+  if (j.contains("output")) check_section(j.at("output"), "output", {"curve_csv", "result_json", "fabric_csv"});
   // the case is read (and validated) before any work
   std::optional<ra::CaseConfig> cfg;
   if (j.contains("case")) cfg = ra::case_config_from_json(j.at("case"));
@@ -171,6 +171,9 @@ void run(const RunOptions& o) {
     return;
   }
   if (o.threads > 0) cfg->threads = o.threads;
+  const json out = j.value("output", json::object());
+  const std::string fabric_csv = !o.out_fabric.empty() ? o.out_fabric : out.value("fabric_csv", std::string());
+  if (!fabric_csv.empty()) cfg->fabric_curves = 1;
   std::optional<RunFileLock> snapshot_lock, checkpoint_lock;
   if (cfg->snapshot_interval > 0) snapshot_lock.emplace(cfg->snapshot_path, "snapshot_path");
   if (!cfg->checkpoint_path.empty()) checkpoint_lock.emplace(cfg->checkpoint_path, "checkpoint_path");
@@ -202,7 +205,7 @@ void run(const RunOptions& o) {
   std::printf("contact loop: %s\n", r.fast_path ? "fast path (compiled for these laws, vectorised)" : "not on the fast path (laws outside it through AnyLaw)");
   std::printf("second half means: Z %.4f  tau/P %.4f  P %.5g Pa  ledger %s (max |residual| %.3e)\n", Z, mu, P,
               r.ledger_closed ? "closed" : "NOT CLOSED", r.max_ledger_residual);
-  const json out = j.value("output", json::object());
+  if (!fabric_csv.empty()) write_file_atomic(fabric_csv, ra::fabric_csv(r.fabric));
   const std::string csv = !o.out_csv.empty() ? o.out_csv : out.value("curve_csv", std::string());
   if (!csv.empty()) ra::write_curve_csv(r.rows, csv);
   const std::string js = !o.out_json.empty() ? o.out_json : out.value("result_json", std::string());
@@ -229,6 +232,9 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"lees_edwards", "walls"}));
   cmd->add_option("--csv", opts->out_csv, "write the curve rows as CSV");
   cmd->add_option("--json", opts->out_json, "write the result summary as JSON");
+  cmd->add_option("--fabric-csv", opts->out_fabric,
+                  "write the micro-structure at every curve row as CSV (fabric, force anisotropies, q/p, mobilisation, "
+                  "Gini, rattlers: docs/fabric.md)");
   cmd->add_option("--units", opts->out_units, "write units.csv of the curve columns (column, unit, meaning); alone: only that");
   cmd->callback([opts] { run(*opts); });
 }

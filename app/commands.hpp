@@ -13,5 +13,6 @@ void add_sweep_command(CLI::App& app);   // cmd_sweep.cpp   (assemblies/: shear-
 void add_merge_command(CLI::App& app);   // cmd_merge.cpp   (assemblies/: the shards of a sweep)
 void add_report_command(CLI::App& app);  // cmd_report.cpp  (the main job)
 void add_bench_command(CLI::App& app);   // cmd_bench.cpp   (benchmarks/)
+void add_fabric_command(CLI::App& app);  // cmd_fabric.cpp  (assemblies/: micro-structure of a saved state)
 
 }  // namespace rollbench::app

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   rollbench::app::add_merge_command(app);
   rollbench::app::add_report_command(app);
   rollbench::app::add_bench_command(app);
+  rollbench::app::add_fabric_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

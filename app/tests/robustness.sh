@@ -282,6 +282,22 @@ row verify_params_unknown_key 5-key cli "'densty'|unknown key|density" "vp_key/v
 row verify_params_truncated 4-reader cli "up_trunc.json|not a JSON document" "vp_tr/verdicts.json" "$RB verify --params up_trunc.json --out vp_tr"
 row verify_params_missing 6-message cli "no_such.json|cannot open" "-" "$RB verify --params no_such.json --out vp_no"
 row verify_params_with_law 6-message cli "--params|--law" "-" "$RB verify --params up_good.json --law epsd --out vp_both"
+# fabric: a snapshot's contact file (docs/fabric.md §2)
+printf '%s\n' 'ITEM: TIMESTEP' 5 'ITEM: ROLLBENCH CONTACTS dim particles volume shear_axis' '2 2 1 1' \
+  'ITEM: NUMBER OF ENTRIES' 1 \
+  'ITEM: ENTRIES id_i id_j nx ny nz lx ly lz fn ftx fty ftz mobilisation sliding rolling_mobilisation' \
+  '0 1 1 0 0 1 0 0 1 0 0 0 0 0 nan' >good.contacts
+sed 's/^1$/2/' good.contacts >short.contacts
+sed 's/^0 1 1 0 0 1 0 0 1 /0 1 1 0 0 1 0 0 x /' good.contacts >badnum.contacts
+sed 's/^2 2 1 1$/2 2 -1 1/' good.contacts >badvol.contacts
+row fabric_runs 6-message 0 "coordination|rattler_fraction" "-" "$RB fabric good.contacts"
+row fabric_missing 6-message cli "no_such.dump|does not exist" "-" "$RB fabric no_such.dump"
+row fabric_no_contacts_file 6-message cli "afile|.contacts" "-" "$RB fabric afile"
+row fabric_frame 3-number cli "--frame '3'|0..0" "-" "$RB fabric good.contacts --frame 3"
+row fabric_count 4-reader cli "short.contacts|line 9|truncated" "-" "$RB fabric short.contacts"
+row fabric_number 4-reader cli "badnum.contacts|line 8|15 numbers" "-" "$RB fabric badnum.contacts"
+row fabric_volume 3-number cli "volume = -1|> 0" "-" "$RB fabric badvol.contacts"
+row fabric_csv_disk_full 2-write 2 "fab.csv|cannot write" "fab.csv" "$FULL $RB fabric good.contacts --csv fab.csv"
 row bench_pairs_text 3-number cli "--pairs|x" "-" "$RB bench --pairs x --out b1"
 row laws_unknown_kind 6-message cli "no_kind:epsd|rolling:epsd" "-" "$RB laws no_kind:epsd"
 

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <span>
 #include <stdexcept>
@@ -33,6 +34,7 @@
 #include <vector>
 
 #include "rollbench/assemblies/assemblies.hpp"
+#include "rollbench/assemblies/fabric.hpp"
 #include "rollbench/util/particle.hpp"
 
 namespace rollbench::assemblies::detail {
@@ -697,6 +699,74 @@ class Engine {
         acc.n_rolling += out.rolling.slipping ? 1 : 0;
       }
     }
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  // The contacts of this instant for the micro-structure measures (fabric.hpp), in pair order
+  // then wall order. Every touching pair and wall contact is evaluated once more by the model on
+  // a copy of its history, with the present positions and velocities: the state is left as it
+  // is (the run is the same with or without this), and the forces are those the next step
+  // starts from — within one step's spring increment of the last step's.
+  ContactSet contact_set() const {
+    ContactSet out;
+    out.dim = DIM;
+    out.n_particles = n();
+    out.volume = volume();
+    out.shear_axis_g = G;
+    const auto record = [&](std::int64_t id_i, std::int64_t id_j, const ContactKinematics& kin, const Vec3& branch,
+                            const ContactOutput& o) {
+      ContactRecord c;
+      c.id_i = id_i;
+      c.id_j = id_j;
+      c.n = kin.n;
+      c.branch = branch;
+      c.f_n = o.normal.f;
+      c.f_t = o.tangential.f;
+      const double limit = model.tangential.static_limit(o.normal);
+      c.friction_mobilisation = limit > 0 ? norm(o.tangential.f) / limit : 0.0;
+      c.sliding = o.tangential.slipping;
+      const double mmax = o.rolling.max_torque;
+      c.rolling_mobilisation = std::isfinite(mmax) && mmax > 0 ? norm(o.rolling.torque_i) / mmax
+                                                               : std::numeric_limits<double>::quiet_NaN();
+      out.contacts.push_back(c);
+    };
+    const double V = shear_rate * L[G];
+    for (std::size_t k = 0; k < pi.size(); ++k) {
+      if (!touch[k]) continue;
+      const std::int32_t i = pi[k], j = pj[k];
+      int s = 0;
+      const Vec3 d = separation(x[i], x[j], s);
+      if (norm2(d) >= (R[i] + R[j]) * (R[i] + R[j])) continue;
+      Vec3 vj = v[j];
+      vj.x += s * V;
+      const Body bi{d, v[i], w[i], R[i], m[i], I[i]};
+      const Body bj{Vec3{}, vj, w[j], R[j], m[j], I[j]};
+      ContactGeometry geo = sphere_sphere_geometry(bi, bj);
+      const ContactKinematics kin = make_kinematics(geo, bi, bj, setup.dt);
+      State h = hist[k];
+      record(id[i], id[j], kin, d, model.evaluate(kin, h));
+    }
+    if (!lees()) {
+      constexpr double inf = std::numeric_limits<double>::infinity();
+      for (int wl = 0; wl < 2; ++wl)
+        for (const std::int32_t p : wall_near_list) {
+          const double gw = wl == 0 ? lo[G] : lo[G] + L[G];
+          const double gap = wl == 0 ? comp(x[p], G) - gw : gw - comp(x[p], G);
+          if (gap >= R[p]) continue;
+          Vec3 nw{}, pw = x[p], vw{};
+          comp(nw, G) = wl == 0 ? 1.0 : -1.0;
+          comp(pw, G) = gw;
+          vw.x = wall_vx[wl];
+          if (wl == 1) comp(vw, G) = wall_vg_top;
+          const Body bi{x[p], v[p], w[p], R[p], m[p], I[p]};
+          const Body bw{pw, vw, Vec3{}, inf, inf, inf};
+          const ContactGeometry geo = sphere_wall_geometry(bi, pw, nw);
+          const ContactKinematics kin = make_kinematics(geo, bi, bw, setup.dt);
+          State h = wall_hist[wl][p];
+          record(id[p], -1 - wl, kin, kin.a_i * nw, model.evaluate(kin, h));
+        }
+    }
+    return out;
   }
 
   std::vector<Accum> pair_acc, part_acc;

@@ -184,7 +184,7 @@ FabricMeasures measure_fabric(const ContactSet& set) {
       compressive.push_back(c.f_n);
       mob += c.friction_mobilisation;
       ++n_mob;
-      if (c.friction_mobilisation >= 1.0 - 1e-9) ++n_slide;
+      if (c.sliding) ++n_slide;
     }
     if (std::isfinite(c.rolling_mobilisation)) rmob += c.rolling_mobilisation, ++n_rmob;
   }
@@ -245,10 +245,24 @@ const std::vector<FabricColumn>& fabric_columns() {
       {"tail_exp_r2", "-", "r^2 of the exponential tail fit"},
       {"tail_gauss_r2", "-", "r^2 of the Gaussian tail fit"},
   };
+  if (cols.size() != kFabricColumns) throw std::logic_error("fabric_columns: the list and kFabricColumns differ");
   return cols;
 }
 
-std::vector<double> fabric_row(const FabricMeasures& m) {
+std::string fabric_csv(const std::vector<FabricCurveRow>& rows) {
+  std::ostringstream o;
+  o << "step,gamma";
+  for (const auto& c : fabric_columns()) o << "," << c.name;
+  o << "\n";
+  for (const auto& r : rows) {
+    o << r.step << "," << format_number(r.gamma, 12);
+    for (double v : r.values) o << "," << format_number(v, 12);
+    o << "\n";
+  }
+  return o.str();
+}
+
+std::array<double, kFabricColumns> fabric_row(const FabricMeasures& m) {
   return {static_cast<double>(m.n_contacts), m.coordination, m.mechanical_coordination, m.rattler_fraction,
           m.fabric.magnitude, m.fabric.direction_deg, m.normal_force.magnitude, m.normal_force.direction_deg,
           m.tangential_force.magnitude, m.tangential_force.direction_deg, m.q_over_p, m.q_over_p_sff,
@@ -261,7 +275,8 @@ std::vector<double> fabric_row(const FabricMeasures& m) {
 // The contact file
 
 namespace {
-constexpr const char* kEntries = "ITEM: ENTRIES id_i id_j nx ny nz lx ly lz fn ftx fty ftz mobilisation rolling_mobilisation";
+constexpr const char* kEntries =
+    "ITEM: ENTRIES id_i id_j nx ny nz lx ly lz fn ftx fty ftz mobilisation sliding rolling_mobilisation";
 }
 
 void append_contact_frame(const std::string& path, std::int64_t step, const ContactSet& set) {
@@ -275,7 +290,7 @@ void append_contact_frame(const std::string& path, std::int64_t step, const Cont
   for (const auto& c : set.contacts)
     o << c.id_i << " " << c.id_j << " " << c.n.x << " " << c.n.y << " " << c.n.z << " " << c.branch.x << " " << c.branch.y
       << " " << c.branch.z << " " << c.f_n << " " << c.f_t.x << " " << c.f_t.y << " " << c.f_t.z << " "
-      << c.friction_mobilisation << " " << c.rolling_mobilisation << "\n";
+      << c.friction_mobilisation << " " << (c.sliding ? 1 : 0) << " " << c.rolling_mobilisation << "\n";
   o.close();
   if (o.fail()) throw std::runtime_error("cannot write '" + path + "': appending a contact frame failed (disk full?)");
 }
@@ -290,8 +305,8 @@ std::vector<ContactFrame> read_contact_frames(const std::string& path) {
     throw std::invalid_argument(path + ": line " + std::to_string(lineno) + ": " + what);
   };
   const auto next = [&](const char* what) {
-    if (!std::getline(in, line)) fail(std::string("the file ends where ") + what + " was expected (truncated?)");
     ++lineno;
+    if (!std::getline(in, line)) fail(std::string("the file ends where ") + what + " was expected (truncated?)");
   };
   const auto expect = [&](const std::string& header) {
     next(header.c_str());
@@ -330,7 +345,10 @@ std::vector<ContactFrame> read_contact_frames(const std::string& path) {
       std::istringstream s(line);
       if (!(s >> c.id_i >> c.id_j >> c.n.x >> c.n.y >> c.n.z >> c.branch.x >> c.branch.y >> c.branch.z >> c.f_n >> c.f_t.x >>
             c.f_t.y >> c.f_t.z >> c.friction_mobilisation))
-        fail("a contact entry needs 14 numbers: '" + line + "'");
+        fail("a contact entry needs 15 numbers: '" + line + "'");
+      int sliding = -1;
+      if (!(s >> sliding) || (sliding != 0 && sliding != 1)) fail("the sliding flag must be 0 or 1: '" + line + "'");
+      c.sliding = sliding == 1;
       std::string r;
       s >> r;
       if (r == "nan" || r == "-nan") c.rolling_mobilisation = kNaN;
@@ -341,9 +359,9 @@ std::vector<ContactFrame> read_contact_frames(const std::string& path) {
         } catch (const std::logic_error&) {
           used = 0;
         }
-        if (r.empty() || used != r.size()) fail("a contact entry needs 14 numbers: '" + line + "'");
+        if (r.empty() || used != r.size()) fail("a contact entry needs 15 numbers: '" + line + "'");
       }
-      if (!(s >> std::ws).eof()) fail("more than 14 numbers in a contact entry: '" + line + "'");
+      if (!(s >> std::ws).eof()) fail("more than 15 numbers in a contact entry: '" + line + "'");
     }
     frames.push_back(std::move(fr));
   }

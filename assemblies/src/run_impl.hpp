@@ -70,7 +70,7 @@ inline std::string case_key(const Sample& s, const CaseConfig& c, double dt, dou
   o << "N=" << s.size() << " dim=" << s.dim << " b=" << to_string(c.boundary) << " ctl=" << to_string(c.control)
     << " gdot=" << gdot << " dt=" << dt << " P=" << c.pressure << " skin=" << c.skin << " servo=" << c.servo_time
     << "," << c.servo_integral << " hold=" << c.hold_time << "," << c.hold_outputs
-    << " model=" << c.model.normal << "," << c.model.tangential << "," << c.model.rolling << "," << c.model.twisting;
+    << " fabric=" << c.fabric_curves << " model=" << c.model.normal << "," << c.model.tangential << "," << c.model.rolling << "," << c.model.twisting;
   for (const auto* m : {&c.model.normal_params, &c.model.tangential_params, &c.model.rolling_params, &c.model.twisting_params})
     for (const auto& [k, v] : *m) o << " " << k << "=" << v;
   return o.str();
@@ -82,9 +82,10 @@ struct RunState {
   double contact_sum = 0;
   std::int64_t contact_samples = 0;
   std::vector<CurveRow> rows;
+  std::vector<FabricCurveRow> fabric;  // one per row when the case asks for them (fabric_curves)
 };
 
-// Checkpoint format 05: "RBCKPT05", the case key, the state (put/put_vec above), "END", then
+// Checkpoint format 06: "RBCKPT06", the case key, the state (put/put_vec above), "END", then
 // the FNV-1a 64 checksum (util/checksum.hpp) of every byte before it. A checkpoint is read only
 // when its checksum matches and its contents are consistent with the case's sample (lengths N,
 // pair indices < N, finite positions, velocities and ledger); otherwise it is an InputError
@@ -92,7 +93,7 @@ struct RunState {
 template <int DIM, class Model>
 void write_checkpoint(const Engine<DIM, Model>& e, const RunState& rs, const std::string& key, const std::string& path) {
   std::ostringstream o(std::ios::binary);
-  o.write("RBCKPT05", 8);
+  o.write("RBCKPT06", 8);
   put_str(o, key);
   put(o, e.step_count); put(o, e.time); put(o, e.strain); put(o, e.lees_offset); put(o, e.shear_rate);
   put(o, e.wall_vx); put(o, e.wall_vg_top); put(o, e.lo); put(o, e.L);
@@ -106,6 +107,7 @@ void write_checkpoint(const Engine<DIM, Model>& e, const RunState& rs, const std
   put_vec(o, e.wall_near); put_vec(o, e.wall_near_list); put(o, e.wall_g_build);
   put(o, rs.E0); put(o, rs.V0); put(o, rs.servo_integral); put(o, rs.contact_sum); put(o, rs.contact_samples);
   put_vec(o, rs.rows);
+  put_vec(o, rs.fabric);
   o.write("END", 3);
   std::string bytes = o.str();
   const std::uint64_t sum = fnv1a64(bytes);
@@ -160,6 +162,8 @@ std::string checkpoint_inconsistency(const Engine<DIM, Model>& e, const RunState
   if (e.step_count < 0 || e.rebuilds < 0 || rs.contact_samples < 0) return "a step or rebuild count is negative";
   if (e.L[0] <= 0 || e.L[1] <= 0 || (DIM == 3 && e.L[2] <= 0)) return "a box edge is not positive";
   if (rs.rows.empty()) return "it holds no curve row";
+  if (!rs.fabric.empty() && rs.fabric.size() != rs.rows.size())
+    return "it holds " + std::to_string(rs.fabric.size()) + " micro-structure rows for " + std::to_string(rs.rows.size()) + " curve rows";
   return "";
 }
 
@@ -171,9 +175,9 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
   all << file.rdbuf();
   std::string bytes = all.str();
   if (bytes.size() < 8 || bytes.compare(0, 6, "RBCKPT") != 0) throw InputError("'" + path + "' is not a rollbench checkpoint");
-  if (bytes.compare(0, 8, "RBCKPT05") != 0)
+  if (bytes.compare(0, 8, "RBCKPT06") != 0)
     throw InputError("checkpoint '" + path + "' has format " + bytes.substr(6, 2) +
-                     "; this rollbench reads format 05 only: delete the file to run the case from its start");
+                     "; this rollbench reads format 06 only: delete the file to run the case from its start");
   std::uint64_t stored = 0;
   if (bytes.size() < 8 + 8 + 3 + sizeof stored) throw InputError("checkpoint '" + path + "' is truncated (" + std::to_string(bytes.size()) + " bytes)");
   std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
@@ -203,6 +207,7 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
     get_vec(in, e.wall_near); get_vec(in, e.wall_near_list); get(in, e.wall_g_build);
     get(in, rs.E0); get(in, rs.V0); get(in, rs.servo_integral); get(in, rs.contact_sum); get(in, rs.contact_samples);
     get_vec(in, rs.rows);
+    get_vec(in, rs.fabric);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& x) {
@@ -216,7 +221,11 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
   return true;
 }
 
-// LAMMPS text dump (OVITO and ParaView read it): radius, velocity, spin, force.
+// The contact file of a snapshot file: "<snapshot>.contacts".
+inline std::string contacts_path(const std::string& snapshot_path) { return snapshot_path + ".contacts"; }
+
+// LAMMPS text dump (OVITO and ParaView read it): radius, velocity, spin, force; the contacts of
+// the same instant appended to its contact file (fabric.hpp).
 //
 // Lees–Edwards: the periodic image above the top of the box (gradient axis g = y in 2D, z in
 // 3D) is shifted by the offset s along x, so the periodic cell is not the orthogonal box but the
@@ -271,6 +280,18 @@ void append_snapshot(const Engine<DIM, Model>& e, const std::string& path) {
   }
   o.close();
   if (o.fail()) throw std::runtime_error("cannot write '" + path + "': appending a snapshot failed (disk full?)");
+  // the contacts of the same instant (fabric.hpp; `rollbench fabric` reads them)
+  append_contact_frame(contacts_path(path), e.step_count, e.contact_set());
+}
+
+// The micro-structure row of the present instant (fabric.csv).
+template <int DIM, class Model>
+FabricCurveRow fabric_curve_row(const Engine<DIM, Model>& e) {
+  FabricCurveRow r;
+  r.step = e.step_count;
+  r.gamma = e.strain;
+  r.values = fabric_row(measure_fabric(e.contact_set()));
+  return r;
 }
 
 template <int DIM, class Model>
@@ -418,9 +439,11 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
     e.kinetic(ke_t, ke_r);
     rs.E0 = ke_t + ke_r + e.last.stored[0] + e.last.stored[1] + e.last.stored[2] + e.last.stored[3];
     rs.rows.push_back(make_row(e, rs, d_mean, rho_mean, v_solid, servo_on ? P0 : 0.0));
+    if (cfg.fabric_curves) rs.fabric.push_back(fabric_curve_row(e));
     if (obs.row) obs.row(rs.rows.back());
     if (snap_steps) {
       std::filesystem::remove(cfg.snapshot_path);
+      std::filesystem::remove(contacts_path(cfg.snapshot_path));
       append_snapshot(e, cfg.snapshot_path);
     }
   }
@@ -465,6 +488,7 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
     if (!e.lees()) e.shear_rate = (e.wall_vx[1] - e.wall_vx[0]) / e.L[G];
     if (out) {
       rs.rows.push_back(make_row(e, rs, d_mean, rho_mean, v_solid, servo_on ? P0 : 0.0));
+      if (cfg.fabric_curves) rs.fabric.push_back(fabric_curve_row(e));
       if (obs.row) obs.row(rs.rows.back());
       if (obs.progress) {
         CaseProgress pg;
@@ -477,6 +501,10 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
         obs.progress(pg);
       }
     }
+    // Snapshots at every snap_steps and at the end of the shear (strain_end: the interval need not
+    // divide the run's steps), before the servo's stretch: a dump's positions are those its forces
+    // (and its contact file's) were computed at, as for a row.
+    if (snap_steps && (next % snap_steps == 0 || next == shear_steps)) append_snapshot(e, cfg.snapshot_path);
     // The LE servo's affine stretch comes after the row: a row describes the configuration its
     // forces and energies were computed in. (Taken before the row, a stretch on an output step
     // put the stretch's work into the row's W_ext but not its stored energy: a spike of 0.01 of
@@ -489,7 +517,6 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
       rs.servo_integral = servo.integral;
     }
     if (next == shear_steps && hold_steps) stop_shear();  // after the last shear row
-    if (snap_steps && next % snap_steps == 0) append_snapshot(e, cfg.snapshot_path);
     if (ckpt_steps && next % ckpt_steps == 0) write_checkpoint(e, rs, key, cfg.checkpoint_path);
     if (cfg.stop_after_steps > 0 && next == cfg.stop_after_steps) {
       write_checkpoint(e, rs, key, cfg.checkpoint_path);
@@ -500,6 +527,7 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
   }
   const double wall = elapsed();
   res.rows = rs.rows;
+  res.fabric = rs.fabric;
   res.hold_from = res.rows.size();
   for (std::size_t k = 0; k < res.rows.size(); ++k)
     if (res.rows[k].step > shear_steps) { res.hold_from = k; break; }

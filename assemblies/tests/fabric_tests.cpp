@@ -212,6 +212,22 @@ TEST(Fabric, ForceDistributionTails) {
   EXPECT_EQ(measure_fabric(s).force_pdf.better_tail, "gaussian");
 }
 
+// fabric.csv: one column per measure, named, in the order of fabric_row.
+TEST(Fabric, CsvColumnsMatchTheRow) {
+  const FabricMeasures m = measure_fabric(square_lattice(2.0, 1.0));
+  const auto row = fabric_row(m);
+  ASSERT_EQ(fabric_columns().size(), row.size());
+  EXPECT_EQ(std::string(fabric_columns()[1].name), "coordination");
+  EXPECT_EQ(row[1], m.coordination);
+  EXPECT_EQ(std::string(fabric_columns()[6].name), "a_n");
+  EXPECT_EQ(row[6], m.normal_force.magnitude);
+  EXPECT_EQ(std::string(fabric_columns()[19].name), "gini");
+  EXPECT_EQ(row[19], m.gini);
+  const std::string csv = fabric_csv({FabricCurveRow{7, 0.25, row}});
+  EXPECT_EQ(csv.substr(0, csv.find('\n')).rfind("step,gamma,n_contacts,coordination,", 0), 0u) << csv;
+  EXPECT_NE(csv.find("\n7,0.25,200,4,"), std::string::npos) << csv;
+}
+
 TEST(Fabric, RefusesWhatItCannotMeasure) {
   ContactSet s = square_lattice(1, 1);
   s.contacts[7].n = {2, 0, 0};

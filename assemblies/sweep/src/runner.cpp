@@ -317,6 +317,7 @@ SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& back
       out.message = std::string("solver error: ") + e.what();
     }
     if (out.wall_seconds <= 0) out.wall_seconds = std::chrono::duration<double>(Clock::now() - tc).count();
+    const std::size_t curve_rows_before = out.curve.size();
     // A NaN/Inf anywhere marks the case failed; the rows before it are kept.
     for (std::size_t k = 0; k < out.curve.size(); ++k)
       if (!all_finite(out.curve[k])) {
@@ -327,10 +328,15 @@ SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& back
         out.curve.resize(k);
         break;
       }
+    // the micro-structure rows of the rows kept (curve, then hold): a curve cut above keeps the
+    // fabric rows of its kept rows only
+    if (out.curve.size() < curve_rows_before) out.fabric.resize(std::min(out.fabric.size(), out.curve.size()));
+    const std::string fabric_text = out.fabric.empty() ? std::string() : assemblies::fabric_csv(out.fabric);
     const std::string curve_text = curve_table(out.curve).to_string();
     const std::string hold_text = out.hold.empty() ? std::string() : curve_table(out.hold).to_string();
     write_file_atomic(dir / "curve.csv", curve_text);
     if (!out.hold.empty()) write_file_atomic(dir / "hold.csv", hold_text);
+    if (!fabric_text.empty()) write_file_atomic(dir / "fabric.csv", fabric_text);
     nlohmann::ordered_json j;
     j["case"] = c.id();
     j["model"] = c.model;
@@ -353,12 +359,14 @@ SweepSummary run_sweep(const Preset& p, const SweepOptions& o, CaseBackend& back
     j["strain_reached"] = out.curve.empty() ? 0.0 : out.curve.back().gamma;
     j["curve"] = "curve.csv";
     j["hold"] = out.hold.empty() ? "" : "hold.csv";
+    if (!fabric_text.empty()) j["fabric"] = "fabric.csv";
     j["packing"] = c.packing;
     j["dt_fraction"] = c.dt_fraction > 0 ? c.dt_fraction : p.dt_fraction;
     j["snapshot"] = fs::exists(dir / "snapshot.dump") ? "snapshot.dump" : "";
     // the checksums: of the curve files, then of result.json itself (io.hpp result_checksum)
     j["curve_checksum"] = checksum_hex(fnv1a64(curve_text));
     if (!out.hold.empty()) j["hold_checksum"] = checksum_hex(fnv1a64(hold_text));
+    if (!fabric_text.empty()) j["fabric_checksum"] = checksum_hex(fnv1a64(fabric_text));
     j["checksum"] = result_checksum(nlohmann::json::parse(j.dump()));
     // result.json last: from here on the case is finished
     write_file_atomic(dir / "result.json", j.dump(2) + "\n");

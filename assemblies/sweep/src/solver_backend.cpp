@@ -84,6 +84,7 @@ class SolverBackend final : public CaseBackend {
     cfg.seed = p.seed;
     cfg.snapshot_interval = p.strain_max;
     cfg.snapshot_path = snapshot.string();
+    cfg.fabric_curves = 1;  // fabric.csv beside curve.csv: the micro-structure along the run
     as::CaseObserver obs;
     obs.progress = [&](const as::CaseProgress& pr) { progress(pr.strain); };
     as::CaseResult res;
@@ -126,6 +127,7 @@ class SolverBackend final : public CaseBackend {
       o.ledger_residual = r.ledger_residual;
       (ri < res.hold_from ? out.curve : out.hold).push_back(o);
     }
+    out.fabric = res.fabric;
     switch (res.status) {
       case as::CaseStatus::ok: out.status = res.ledger_closed ? CaseStatus::ok : CaseStatus::ledger_open; break;
       case as::CaseStatus::failed_nonfinite: out.status = CaseStatus::failed; break;

@@ -26,6 +26,7 @@
 #include <string_view>
 #include <vector>
 
+#include "rollbench/assemblies/fabric.hpp"
 #include "rollbench/laws/contact_model.hpp"
 #include "rollbench/laws/vec3.hpp"
 
@@ -159,7 +160,9 @@ struct CaseConfig {
   int threads = 1;
   std::uint64_t seed = 1;
   double snapshot_interval = 0.0;  // strain between LAMMPS dumps; 0: none
-  std::string snapshot_path;       // dump file (all snapshots appended), required if interval > 0
+  std::string snapshot_path;       // dump file (all snapshots appended), required if interval > 0;
+                                   // the contacts of each snapshot go to <snapshot_path>.contacts (fabric.hpp)
+  int fabric_curves = 0;           // 1: a micro-structure row (fabric.hpp) at every curve row (CaseResult::fabric)
   double checkpoint_interval = 0.0;  // strain between checkpoints; 0: none
   std::string checkpoint_path;       // written atomically (temp + rename)
   std::int64_t stop_after_steps = 0;  // > 0: write the checkpoint and stop (status interrupted)
@@ -225,6 +228,7 @@ struct CaseResult {
   double shear_rate = 0;      // γ̇ used, 1/s
   bool fast_path = false;     // true: the model ran on a dedicated, vectorised contact loop (see on_fast_path)
   std::vector<CurveRow> rows;
+  std::vector<FabricCurveRow> fabric;  // one per row (fabric_curves = 1), else empty
   std::size_t hold_from = 0;  // rows[hold_from…] belong to the hold phase (rows.size(): none)
   Timing timing;
 };

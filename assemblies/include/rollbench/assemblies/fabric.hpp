@@ -41,7 +41,8 @@ struct ContactRecord {
   Vec3 branch;  // x_i − x_j (periodic image), or a_i n at a wall, m
   double f_n = 0;  // normal force on i (elastic + damping), N
   Vec3 f_t;        // tangential force on i, N
-  double friction_mobilisation = 0;  // |f_t| / (μ F_n^lim) of the Coulomb slider, in [0, 1]
+  double friction_mobilisation = 0;  // |f_t| / (μ_s F_n^lim) of the Coulomb slider (0 if the limit is 0)
+  bool sliding = false;              // the slider is at its limit (dynamic friction)
   double rolling_mobilisation = 0;   // |M_r| / M_r,max of the rolling law; NaN if the law has no limit
 };
 
@@ -83,7 +84,7 @@ struct FabricMeasures {
   double q_over_p_sff = 0;  // the stress–force–fabric estimate (first order)
   double mean_normal_force = 0;
   double friction_mobilisation = 0;  // mean over contacts with f_n > 0
-  double sliding_fraction = 0;       // contacts with friction mobilisation ≥ 1 − 1e-9
+  double sliding_fraction = 0;       // contacts with f_n > 0 whose slider is at its limit
   double rolling_mobilisation = 0;   // mean over contacts with a rolling limit (NaN if none)
   double strong_fraction = 0;        // contacts with f_n > ⟨f_n⟩
   Anisotropy strong_fabric;          // the fabric anisotropy of the strong contacts alone
@@ -102,8 +103,19 @@ struct FabricColumn {
   const char* unit;
   const char* doc;
 };
-const std::vector<FabricColumn>& fabric_columns();
-std::vector<double> fabric_row(const FabricMeasures& m);
+inline constexpr std::size_t kFabricColumns = 23;
+const std::vector<FabricColumn>& fabric_columns();  // kFabricColumns of them
+std::array<double, kFabricColumns> fabric_row(const FabricMeasures& m);
+
+// One micro-structure row of a run, at one of its curve rows (fabric.csv: step, gamma, then the
+// fabric_columns()). Trivially copyable: the checkpoint holds them.
+struct FabricCurveRow {
+  std::int64_t step = 0;
+  double gamma = 0;
+  std::array<double, kFabricColumns> values{};
+};
+// The fabric.csv text of a run's rows (header: step, gamma, the columns).
+std::string fabric_csv(const std::vector<FabricCurveRow>& rows);
 
 // The contact file of a snapshot (`<snapshot>.contacts`, docs/fabric.md §2): one frame per
 // snapshot, appended. write: the frame; read: every frame, strictly (a wrong count, a short line

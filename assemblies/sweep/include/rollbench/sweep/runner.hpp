@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "rollbench/assemblies/fabric.hpp"
 #include "rollbench/sweep/io.hpp"
 #include "rollbench/sweep/plan.hpp"
 #include "rollbench/sweep/shard.hpp"
@@ -69,6 +70,9 @@ struct CaseOutcome {
   std::string message;        // why it failed (step, particle, quantity), or ""
   std::vector<CurveRow> curve;
   std::vector<CurveRow> hold;  // the hold phase after the shear (Preset::hold_time), if any
+  // the micro-structure at every row of curve and hold, in that order (fabric.csv); empty if
+  // the backend measures none
+  std::vector<assemblies::FabricCurveRow> fabric;
   long long steps = 0;
   double wall_seconds = 0;
   int n_particles = 0;

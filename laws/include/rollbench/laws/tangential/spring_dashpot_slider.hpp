@@ -64,6 +64,9 @@ struct TangentialSpringDashpotSlider {
                                                 p.mu_d * fn.f_limit, k.dt);
     return {st.f, st.power_dissipated, st.stored_energy, st.slipping};
   }
+  // The static Coulomb limit μ_s F_n^lim at a contact with normal output fn, N: a contact's
+  // friction mobilisation is |f_t| over it (the micro-structure measures, assemblies/fabric.hpp).
+  double static_limit(const NormalOutput& fn) const { return p.mu_s * fn.f_limit; }
 };
 
 }  // namespace rollbench

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Seed 003's micro-structure trends against the rolling friction (issue 13 part 2), resumable
+# across sessions and machines.
+#   results/seed003/run.sh               build, then run (or resume) one sweep per mu_r of
+#                                        presets/ (EPSD, Lees-Edwards shear; fabric.csv in every
+#                                        case), committing this folder after each finished sweep
+#   results/seed003/run.sh --no-commit   the same without git commits
+#   ROLLBENCH_JOBS=1 results/seed003/run.sh   one case at a time (default: one per core)
+# After each sweep trend.py rewrites trend.csv and trend.md from every finished case. Every
+# (re)start and end is logged in RUN.md with the command, commit, date, machine and wall time;
+# every case's result.json names the commit of the binary that computed it (rollbench_commit).
+# The snapshots (LAMMPS dumps and their .contacts files) are not committed (.gitignore).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+repo="$(cd "$here/../.." && pwd)"
+commit_results=1
+[[ "${1:-}" == "--no-commit" ]] && commit_results=0
+"$repo/run.sh" build
+bin="$(mktemp -d)/rollbench"  # frozen at the start: a rebuild while it runs changes nothing
+cp "${ROLLBENCH_BUILD_DIR:-$repo/build}/app/rollbench" "$bin"
+jobs="${ROLLBENCH_JOBS:-$(nproc)}"
+export ROLLBENCH_COMMIT="$(git -C "$repo" rev-parse HEAD)$(git -C "$repo" diff --quiet HEAD -- . ':!results' || echo '+uncommitted')"
+machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/Mem:/{print $2}') GiB"
+commit_now() {  # this folder only; retry on a busy index
+  (( commit_results )) || return 0
+  for _ in 1 2 3; do
+    git -C "$repo" add -- "$here" 2>/dev/null &&
+      git -C "$repo" commit -q -m "results/seed003: $1" -- "$here" 2>/dev/null && return 0
+    git -C "$repo" diff --cached --quiet -- "$here" 2>/dev/null && return 0
+    sleep 5
+  done
+}
+cd "$repo"
+for preset in "$here"/presets/mu_*.json; do
+  name=$(basename "$preset" .json)
+  out="$here/sweeps/$name"
+  cmd="rollbench sweep --preset results/seed003/presets/$name.json --out results/seed003/sweeps/$name --resume --jobs $jobs --quiet"
+  start=$(date -u +%FT%TZ); t0=$(date +%s)
+  echo "- $start: \`$cmd\` at commit $ROLLBENCH_COMMIT on $machine (started)" >>"$here/RUN.md"
+  rc=0
+  "$bin" sweep --preset "$preset" --out "$out" --resume --jobs "$jobs" --quiet || rc=$?
+  echo "- $(date -u +%FT%TZ): $name ended with exit code $rc after $(( $(date +%s) - t0 )) s wall time" >>"$here/RUN.md"
+  python3 "$here/trend.py" >/dev/null || true
+  commit_now "$name finished (exit $rc)"
+done
