@@ -2,6 +2,7 @@
 // battery (docs/battery.md §A–D). Prints the law × protocol verdict table, writes verdicts.md,
 // verdicts.json, verdicts.csv, the curve CSVs and the plots under DIR. Exits non-zero only on a
 // harness error; a law's failed verdict is a result.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -12,17 +13,54 @@
 #include "commands.hpp"
 #include "rollbench/laws/registry.hpp"
 #include "rollbench/verification/battery.hpp"
+#include "rollbench/verification/engines.hpp"
 
 namespace rollbench::app {
+
+namespace {
+// `--engine`: the engine battery, and the battery's own run of the counterpart laws for the table.
+void run_engine_verify(const std::string& engine, const std::vector<std::string>& protocols, const std::string& out) {
+  verification::EngineOptions eo;
+  eo.engine = engine;
+  eo.protocols = protocols;
+  eo.work_dir = out + "/engine_runs";
+  eo.curve_dir = out + "/curves";
+  std::vector<verification::VerdictRecord> records, own;
+  try {
+    records = verification::run_engine_battery(eo);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("verify", e.what());
+  } catch (const std::runtime_error& e) {
+    throw CLI::ValidationError("verify", e.what());
+  }
+  verification::BatteryOptions bo;
+  for (const auto& l : verification::engine_laws(engine))
+    if (std::find(bo.laws.begin(), bo.laws.end(), l.counterpart) == bo.laws.end()) bo.laws.push_back(l.counterpart);
+  bo.protocols = protocols.empty() ? verification::engine_protocol_names() : protocols;
+  own = verification::run_battery(bo);
+  std::cout << verification::format_engine_table(records);
+  const auto files = verification::write_engine_outputs(records, own, out);
+  std::cout << "\nengine battery (" << engine << "): " << records.size() << " records; written:\n";
+  for (const auto& f : files) std::cout << "  " << f << "\n";
+}
+}  // namespace
 
 void add_verify_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("verify", "run the single-contact verification battery for every law");
   static std::vector<std::string> laws, protocols;
   static std::string out = "out/verify";
+  static std::string engine;
   cmd->add_option("--law", laws, "law(s) to run (default: all); e.g. --law " + RollingLaws::name_with_label("M5"));
   cmd->add_option("--protocol", protocols, "protocol(s) to run (default: all); e.g. --protocol hysteresis");
   cmd->add_option("--out", out, "output folder")->capture_default_str();
+  cmd->add_option("--engine", engine,
+                  "run the battery against an engine's rolling laws (lammps | liggghts; verification/src/engines_*.cpp): "
+                  "verdicts_engines.md/csv/json beside rollbench's own counterparts");
   cmd->callback([] {
+    if (!engine.empty()) {
+      run_engine_verify(engine, protocols, out);
+      return;
+    }
     verification::BatteryOptions opt;
     opt.laws = laws;
     opt.protocols = protocols;

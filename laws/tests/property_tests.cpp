@@ -775,6 +775,7 @@ TYPED_TEST(TorqueLaw, EngineCounterpartHasTheEnginesLimitAndStiffness) {
     const TorqueOutput out = law.evaluate(k, fn, s);
     const double M_m = e.mu_r * k.R_star * fn.f;
     EXPECT_NEAR(out.max_torque, M_m, 1e-12 * M_m) << L::info.name;
+    if (L::expected.response != Response::elastic_plastic) return;  // no spring (LIGGGHTS cdt): no stiffness to check
     const double k_ang = e.k_r * k.R_star * k.R_star;
     ASSERT_LT(norm(out.torque_i), 0.5 * out.max_torque) << L::info.name << ": not in stick";
     EXPECT_NEAR(norm(out.torque_i), k_ang * w * dt, 1e-9 * k_ang * w * dt) << L::info.name;

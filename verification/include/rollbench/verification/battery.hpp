@@ -34,6 +34,8 @@ struct VerdictRecord {
   std::string expected;  // docs/laws.md §6 expectation for this protocol: pass | fail | "" (none stated)
   std::string note;      // tolerance, error model, or why a protocol does not apply
   bool headline = false; // the record shown in the law × protocol table
+  std::string engine;     // "lammps" | "liggghts" for an engine law's record (engines.hpp); empty: rollbench's own
+  std::string engine_law; // the engine's keyword, e.g. "rolling sds" (empty for rollbench's own)
 };
 
 struct BatteryOptions {

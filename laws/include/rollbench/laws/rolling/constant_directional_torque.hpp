@@ -40,7 +40,10 @@ struct ConstantDirectionalTorque {
   // i ↔ j: the torque on the new i is the old q_j = −q_i
   static State swapped(const State& s) { return {-1.0 * s.q_prev}; }
   static constexpr std::string_view label = "";
-  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
+  // LIGGGHTS `rolling_friction cdt` (src/rolling_model_cdt.h, 3.8) is this law with R* from the
+  // radii and, on a wall, |F_n| from the elastic force k_n (R − r); μ_r = coefficientRollingFriction.
+  static constexpr std::array engine_counterparts{EngineCounterpart{"liggghts", "rolling_friction cdt"}};
+  static Params for_engine(const EngineRolling& e) { return {e.mu_r}; }
   static constexpr Expectation expected{Objectivity::always, false, Response::constant_torque, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::total;
   static Params with_strength(const StrengthTarget& t) { return {t.mu_r}; }  // lever R*

@@ -65,16 +65,26 @@ struct Epsd {
   static State swapped(const State& s) { return {-s.M}; }
 
   static constexpr std::string_view label = "";
-  // LIGGGHTS `rolling_friction epsd2` is this law with its rolling stiffness k_t R*² and no
-  // dashpot: k_r = c k_n μ_r² R*² = e.k_r R*² gives c = e.k_r/(k_n μ_r²); LIGGGHTS keeps the
-  // stored torque unprojected (the header's notes).
-  static constexpr std::array engine_counterparts{EngineCounterpart{"liggghts", "rolling_friction epsd2"}};
+  // LIGGGHTS (src/rolling_model_epsd*.h, 3.8) has three versions of this law, all with the
+  // stored torque kept unprojected (the header's notes):
+  //   `epsd2`: rolling stiffness k_t R*², no dashpot: c = e.k_r/(k_n μ_r²) with e.k_r = k_t;
+  //   `epsd`:  c = 2.25, dashpot coefficientRollingViscousDamping·2 sqrt(I_r k_r) off at full
+  //            mobilisation (f = 0), η_r = e.eta_r;
+  //   `epsd3`: c = coefficientRollingStiffness = e.c, the dashpot of `epsd`.
+  static constexpr std::array engine_counterparts{EngineCounterpart{"liggghts", "rolling_friction epsd2"},
+                                                  EngineCounterpart{"liggghts", "rolling_friction epsd"},
+                                                  EngineCounterpart{"liggghts", "rolling_friction epsd3"}};
   static Params for_engine(const EngineRolling& e) {
     Params q;
     q.mu_r = e.mu_r;
-    q.c = e.k_r / (e.k_n * e.mu_r * e.mu_r);
-    q.eta_r = 0.0;
     q.f = 0.0;
+    if (e.keyword.empty() || e.keyword == "rolling_friction epsd2") {
+      q.c = e.k_r / (e.k_n * e.mu_r * e.mu_r);
+      q.eta_r = 0.0;
+    } else {
+      q.c = e.keyword == "rolling_friction epsd" ? 2.25 : e.c;
+      q.eta_r = e.eta_r;
+    }
     return q;
   }
   static constexpr Expectation expected{Objectivity::always, true, Response::elastic_plastic, Passivity::always};
