@@ -36,8 +36,12 @@ void run_engine_verify(const std::string& engine, const std::vector<std::string>
   verification::BatteryOptions bo;
   for (const auto& l : verification::engine_laws(engine))
     if (std::find(bo.laws.begin(), bo.laws.end(), l.counterpart) == bo.laws.end()) bo.laws.push_back(l.counterpart);
-  bo.protocols = protocols.empty() ? verification::engine_protocol_names() : protocols;
-  own = verification::run_battery(bo);
+  // the battery's own run of the protocols it has (the engine's defect checks have no own counterpart)
+  for (const auto& p : protocols.empty() ? verification::engine_protocol_names() : protocols) {
+    const auto& known = verification::protocol_names();
+    if (std::find(known.begin(), known.end(), p) != known.end()) bo.protocols.push_back(p);
+  }
+  if (!bo.protocols.empty()) own = verification::run_battery(bo);
   std::cout << verification::format_engine_table(records);
   const auto files = verification::write_engine_outputs(records, own, out);
   std::cout << "\nengine battery (" << engine << "): " << records.size() << " records; written:\n";

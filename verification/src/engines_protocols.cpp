@@ -74,7 +74,7 @@ EngineParams engine_params(const EngineLaw& l, bool damped, double restitution) 
     p.c = get("c");
     p.mapping = "epsd mu_r=" + fmt(p.mu_r) + " → coefficientRollingFriction, eta_r=" + fmt(p.eta_r) +
                 " → coefficientRollingViscousDamping, c=" + fmt(p.c) +
-                (m == "epsd3" ? " → coefficientRollingStiffness" : " (epsd's fixed 2.25)") +
+                (m == "epsd3" ? " → rollingStiffness" : " (epsd's fixed 2.25)") +
                 "; LIGGGHTS I_r = 1.4 m R² on a wall (rollbench I + m a²)";
   } else if (m == "cdt") {
     p.mapping = "constant_directional_torque mu_r=" + fmt(p.mu_r) +
@@ -362,7 +362,11 @@ void hysteresis(const EngineLaw& l, const std::string& work, const CurveWriter& 
 // LIGGGHTS epsd/epsd3 with the dashpot on: while the spring builds up, is spring + dashpot capped?
 void viscous_cap(const EngineLaw& l, const std::string& work, std::vector<VerdictRecord>& out) {
   EngineParams p = engine_params(l, true, 1.0);
-  Rec rec{&l, &p, "hysteresis", &out};
+  Rec rec{&l, &p, "viscous_cap", &out};
+  if (model_of(l) == "cdt" || model_of(l) == "epsd2") {
+    rec.add("not applicable", NAN, NAN, NAN, "", "info", "the engine law has no rolling dashpot", true);
+    return;
+  }
   const LoopForm f = counterpart_form(l, engine_params(l, false, 1.0));
   const double theta_a = 5 * f.theta_y, dt = dt_ref();
   const long Nq = 400;
@@ -373,12 +377,105 @@ void viscous_cap(const EngineLaw& l, const std::string& work, std::vector<Verdic
   const double M_lim = p.mu_r * 0.5 * ref().R * pair_point().F_n;
   double peak = 0;
   for (const Frame& fm : fr) peak = std::max(peak, std::abs(fm.atoms[0][Col::TY]));
-  rec.add("defect check: peak |spring + dashpot| / (μ_r R* |F_n|), dashpot on (η_r = " + fmt(p.eta_r) + ")", peak / M_lim,
+  rec.add("defect check: peak |spring + dashpot| / (μ_r R* |F_n|), dashpot on (" +
+              (l.keyword == "rolling sds" ? "gamma_roll = " + fmt(p.gamma_roll) + " kg/s" : "η_r = " + fmt(p.eta_r)) + ")",
+          peak / M_lim,
           1.0, peak / M_lim - 1, "-", pass_fail(peak <= M_lim * (1 + 1e-6)),
           "suspected defect 'epsd's viscous part is not capped while the spring builds up': confirmed when > 1. Gears at "
-          "ω_rel = " + fmt(w_rel, 4) + " rad/s; dashpot η_r 2 sqrt(I_r k_r) ω_rel = " +
-              fmt(p.eta_r * 2 * std::sqrt(0.7 * ref().mass() * ref().R * ref().R * f.k_i) * w_rel / M_lim, 4) +
-              " × the limit (LIGGGHTS I_r = 1.4 m_i R_i² m_j R_j²/(m_i R_i² + m_j R_j²))");
+          "ω_rel = " + fmt(w_rel, 4) + " rad/s; dashpot alone at that rate = " +
+              fmt((l.keyword == "rolling sds" ? p.gamma_roll * 0.25 * ref().R * ref().R * w_rel
+                                              : p.eta_r * 2 * std::sqrt(0.7 * ref().mass() * ref().R * ref().R * f.k_i) * w_rel) /
+                      M_lim,
+                  4) +
+              " × the limit (LIGGGHTS I_r = 1.4 m_i R_i² m_j R_j²/(m_i R_i² + m_j R_j²); LAMMPS sds: γ_roll R* ω_rel)",
+          true);
+}
+
+// ---- sphere–wall against sphere–huge-sphere (R, m → ∞) ---------------------------------------
+// The ball rolling at v0 = 0.5 m/s on the wall and on a fixed sphere of radius 1e5 R (same law,
+// same parameters): its static overlap and its deceleration over [0.05, 0.35] s must agree (the
+// wall is the pair law's limit). Closed form of the deceleration (5/7) μ_r g; the huge sphere's
+// curvature adds g s/R_big ≤ 2e-4 relative. For LAMMPS also with `hertz/material` (E = 1e7 Pa,
+// ν = 0.3): the pair's E* = E/(2(1 − ν²)) for two equal materials (LAMMPS issue 4141: the wall's).
+struct WallRun {
+  double overlap = NAN, decel = NAN;
+};
+WallRun wall_or_sphere(const EngineLaw& l, const EngineParams& p, const std::string& work, bool sphere, const std::string& tag) {
+  const Reference& r = ref();
+  const double Rb = 1e5 * r.R, v0 = 0.5, dt = dt_ref();
+  Deck d;
+  d.name = "wall_vs_sphere_" + tag + (sphere ? "_sphere_" : "_wall_") + l.engine + "_" + model_of(l);
+  Atom a;
+  a.d = 2 * r.R;
+  a.rho = r.rho;
+  a.z = r.R - r.delta0();
+  a.vx = v0;
+  a.wy = v0 / r.R;
+  d.atoms = {a};
+  d.gravity = r.g;
+  d.dt = dt;
+  if (sphere) {
+    Atom b;
+    b.id = 2;
+    b.d = 2 * Rb;
+    b.z = -Rb;
+    d.atoms.push_back(b);
+    d.periodic = false;
+    d.integrate_ids = "1";
+    d.box[0] = d.box[2] = -1;
+    d.box[1] = d.box[3] = 1;
+    d.box[4] = -Rb - 1;
+    d.box[5] = 1;
+  } else {
+    d.wall = true;
+    d.box[0] = d.box[2] = d.box[4] = -1;
+    d.box[1] = d.box[3] = d.box[5] = 1;
+  }
+  d.body = "run " + std::to_string(std::lround(0.4 / dt)) + "\n";
+  const std::vector<Frame> fr = engines::run_deck(l, p, d, work, 10);
+  WallRun w;
+  double ov = 0, v1 = NAN, v2 = NAN;
+  long n = 0;
+  for (const Frame& fm : fr) {
+    const double t = static_cast<double>(fm.step) * dt;
+    const auto& b = fm.atoms[0];
+    if (t >= 0.05 && std::isnan(v1)) v1 = b[Col::VX];
+    if (t >= 0.35 && std::isnan(v2)) v2 = b[Col::VX];
+    if (t < 0.05 || t > 0.35) continue;
+    ov += sphere ? r.R + Rb - std::hypot(b[Col::X], b[Col::Y], b[Col::Z] + Rb) : r.R - b[Col::Z];
+    ++n;
+  }
+  w.overlap = ov / std::max(n, 1L);
+  w.decel = (v1 - v2) / 0.3;
+  return w;
+}
+
+void wall_vs_sphere(const EngineLaw& l, const std::string& work, std::vector<VerdictRecord>& out) {
+  const Reference& r = ref();
+  const EngineParams p = engine_params(l, true, 0.5);
+  Rec rec{&l, &p, "wall_vs_sphere", &out};
+  const WallRun w = wall_or_sphere(l, p, work, false, "linear"), s = wall_or_sphere(l, p, work, true, "linear");
+  const double a_ref = 5.0 / 7.0 * r.mu_r * r.g;
+  const double eo = std::abs(w.overlap / s.overlap - 1), ed = std::abs(w.decel / s.decel - 1);
+  rec.add("wall / huge sphere (R_big = 1e5 R): deceleration ratio − 1, linear spring", w.decel / s.decel - 1, 0.0, ed, "-",
+          pass_fail(ed <= 1e-2 && eo <= 1e-2),
+          "rolling ball v0 = 0.5 m/s; deceleration wall " + fmt(w.decel, 5) + ", sphere " + fmt(s.decel, 5) +
+              " m/s² (closed form (5/7) μ_r g = " + fmt(a_ref, 5) + "); static overlap wall " + fmt(w.overlap, 5) +
+              " m, sphere " + fmt(s.overlap, 5) + " m (ratio − 1 = " + fmt(w.overlap / s.overlap - 1, 3) + "); tol 1 %",
+          true);
+  if (l.engine != "lammps") return;
+  EngineParams ph = p;
+  const double E = 1e7, nu = 0.3;
+  ph.lammps_normal = "hertz/material " + fmt(E, 12) + " " + fmt(p.gamma_n, 12) + " " + fmt(nu, 12);
+  const WallRun wh = wall_or_sphere(l, ph, work, false, "hertz"), sh = wall_or_sphere(l, ph, work, true, "hertz");
+  // Hertz: F = (4/3) E* sqrt(R_eff) δ^{3/2} ⇒ δ = (3 F/(4 E* sqrt R_eff))^{2/3}; pair of equal materials E* = E/(2(1 − ν²))
+  const double Fg = r.mass() * r.g, Es = E / (2 * (1 - nu * nu));
+  const double d_pair = std::pow(3 * Fg / (4 * Es * std::sqrt(r.R)), 2.0 / 3.0);
+  const double ratio = wh.overlap / sh.overlap;
+  rec.add("wall / huge sphere static overlap, hertz/material (defect check, LAMMPS issue 4141)", ratio, 1.0,
+          std::abs(ratio - 1), "-", pass_fail(std::abs(ratio - 1) <= 1e-2),
+          "overlap wall " + fmt(wh.overlap, 5) + " m, sphere " + fmt(sh.overlap, 5) + " m; Hertz closed form for the pair's E* = E/(2(1−ν²)): " +
+              fmt(d_pair, 5) + " m (a wall with E* = E/(1−ν²) gives the ratio 2^{-2/3} = 0.63); E = 1e7 Pa, ν = 0.3; tol 1 %");
 }
 
 // ---- objectivity: pre-load to θ_y/2, then turn the pair rigidly by 90° about a tangent or n ------
@@ -497,7 +594,8 @@ void swap(const EngineLaw& l, const std::string& work, std::vector<VerdictRecord
 }  // namespace
 
 const std::vector<std::string>& engine_protocol_names() {
-  static const std::vector<std::string> p{"ball_stop", "chatter", "hysteresis", "objectivity", "swap"};
+  static const std::vector<std::string> p{"ball_stop", "chatter", "hysteresis", "viscous_cap", "objectivity", "swap",
+                                          "wall_vs_sphere"};
   return p;
 }
 
@@ -546,10 +644,10 @@ std::vector<VerdictRecord> run_engine_battery(const EngineOptions& o) {
       if (!wanted(proto.c_str()) && !(proto == "ball_stop" && wanted("chatter"))) continue;
       try {
         if (proto == "ball_stop") ball_stop(l, o.work_dir, cw, out);
-        else if (proto == "hysteresis") {
-          hysteresis(l, o.work_dir, cw, out);
-          if (model_of(l) == "epsd" || model_of(l) == "epsd3") viscous_cap(l, o.work_dir, out);
-        } else if (proto == "objectivity") objectivity(l, o.work_dir, out);
+        else if (proto == "hysteresis") hysteresis(l, o.work_dir, cw, out);
+        else if (proto == "viscous_cap") viscous_cap(l, o.work_dir, out);
+        else if (proto == "wall_vs_sphere") wall_vs_sphere(l, o.work_dir, out);
+        else if (proto == "objectivity") objectivity(l, o.work_dir, out);
         else if (proto == "swap") swap(l, o.work_dir, out);
       } catch (const std::exception& e) {
         const EngineParams none;

@@ -45,14 +45,16 @@ std::string deck_text(const EngineLaw& law, const EngineParams& p, const Deck& d
   const bool lmp = law.engine == "lammps";
   o << "# rollbench engine battery: " << d.name << " (" << law.engine << " " << law.keyword << ")\n";
   o << "# parameter mapping: " << p.mapping << "\n";
-  o << "units si\natom_style sphere\ndimension 3\nboundary p p " << (d.wall ? "f" : "p") << "\nnewton off\n";
+  o << "units si\natom_style sphere\ndimension 3\nboundary "
+    << (!d.periodic ? "f f f" : d.wall ? "p p f" : "p p p") << "\nnewton off\n";
   if (!lmp) o << "atom_modify map array\n";
   o << (lmp ? "comm_modify vel yes\n" : "communicate single vel yes\n");
   if (d.mpi_ranks > 1) o << "processors " << d.mpi_ranks << " 1 1\n";
-  o << "read_data data.txt\nneighbor 0.002 bin\nneigh_modify delay 0 every 1 check yes\n";
+  o << "read_data data.txt\nneighbor 0.002 nsq\nneigh_modify delay 0 every 1 check yes\n";
   o << contact_setup(law, p, d.wall);
   if (d.gravity != 0) o << "fix grav all gravity " << num(d.gravity) << " vector 0 0 -1\n";
-  if (d.integrate) o << "fix integ all nve/sphere\n";
+  if (d.integrate && d.integrate_ids.empty()) o << "fix integ all nve/sphere\n";
+  if (d.integrate && !d.integrate_ids.empty()) o << "group mobile id " << d.integrate_ids << "\nfix integ mobile nve/sphere\n";
   o << "timestep " << num(d.dt) << "\n";
   o << "dump d all custom " << dump_every << " traj.dump id x y z vx vy vz omegax omegay omegaz tqx tqy tqz\n";
   o << (lmp ? "dump_modify d sort id format float %.17g\n"
@@ -76,8 +78,8 @@ std::string first_error(const fs::path& dir) {
 std::string contact_setup(const EngineLaw& law, const EngineParams& p, bool wall) {
   std::ostringstream o;
   if (law.engine == "lammps") {
-    std::string args = "hooke " + num(p.k_n) + " " + num(p.gamma_n) + " tangential linear_history " + num(p.k_t) + " 0 " +
-                       num(p.mu);
+    const std::string normal = p.lammps_normal.empty() ? "hooke " + num(p.k_n) + " " + num(p.gamma_n) : p.lammps_normal;
+    std::string args = normal + " tangential linear_history " + num(p.k_t) + " 0 " + num(p.mu);
     if (law.keyword == "rolling sds")
       args += " rolling sds " + num(p.k_roll) + " " + num(p.gamma_roll) + " " + num(p.mu_r);
     else
@@ -98,7 +100,7 @@ std::string contact_setup(const EngineLaw& law, const EngineParams& p, bool wall
     << "fix m6 all property/global coefficientRollingFriction peratomtypepair 1 " << num(p.mu_r) << "\n";
   if (m == "epsd" || m == "epsd3")
     o << "fix m7 all property/global coefficientRollingViscousDamping peratomtypepair 1 " << num(p.eta_r) << "\n";
-  if (m == "epsd3") o << "fix m8 all property/global coefficientRollingStiffness scalar " << num(p.c) << "\n";
+  if (m == "epsd3") o << "fix m8 all property/global rollingStiffness scalar " << num(p.c) << "\n";
   const std::string model = "model hooke/stiffness tangential history rolling_friction " + m;
   o << "pair_style gran " << model << " tangential_damping off\npair_coeff * *\n";
   if (wall) o << "fix wall all wall/gran " << model << " primitive type 1 zplane 0.0\n";

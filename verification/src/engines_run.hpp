@@ -33,6 +33,7 @@ struct EngineParams {
   double eta_r = 0;             // LIGGGHTS epsd/epsd3: coefficientRollingViscousDamping −
   double c = 2.25;              // LIGGGHTS epsd3: coefficientRollingStiffness −
   std::string mapping;          // the counterpart's parameters → the engine's keywords
+  std::string lammps_normal;    // LAMMPS: a normal model replacing "hooke k_n gamma_n" (e.g. hertz/material)
 };
 
 // The deck's body after the header and the data file: what the protocol does.
@@ -43,6 +44,8 @@ struct Deck {
   bool wall = false;             // a wall at z = 0 with the same contact law
   double gravity = 0;            // m/s² along −z
   bool integrate = true;         // fix nve/sphere (false: atoms move only by fix move)
+  std::string integrate_ids;     // non-empty: only these atom ids are integrated (e.g. "1"), the others stay fixed
+  bool periodic = true;          // boundary p p p (or p p f with a wall); false: f f f
   double dt = 0;
   std::string body;              // commands after the set-up (fix move, run …), written by the protocol
   int mpi_ranks = 1;             // >1: mpirun -np N and `processors N 1 1`

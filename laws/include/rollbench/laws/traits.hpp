@@ -172,7 +172,7 @@ struct EngineRolling {
   double k_n = 0;   // the contact's normal stiffness, N/m (for a law whose stiffness is a multiple of it)
   std::string_view keyword = {};  // which of the law's engine_counterparts (empty: the first)
   double eta_r = 0;  // the engine's rolling viscous damping ratio (LIGGGHTS coefficientRollingViscousDamping), −
-  double c = 2.25;   // the engine's stiffness prefactor k_r = c k_n μ_r² R*² (LIGGGHTS coefficientRollingStiffness), −
+  double c = 2.25;   // the engine's stiffness prefactor k_r = c k_n μ_r² R*² (LIGGGHTS property rollingStiffness), −
 };
 // An engine law that a rollbench law computes (the same torque for the same motion, up to what
 // the law's header says differs): the race compares the engine with this law, set up by the

@@ -70,7 +70,7 @@ struct Epsd {
   //   `epsd2`: rolling stiffness k_t R*², no dashpot: c = e.k_r/(k_n μ_r²) with e.k_r = k_t;
   //   `epsd`:  c = 2.25, dashpot coefficientRollingViscousDamping·2 sqrt(I_r k_r) off at full
   //            mobilisation (f = 0), η_r = e.eta_r;
-  //   `epsd3`: c = coefficientRollingStiffness = e.c, the dashpot of `epsd`.
+  //   `epsd3`: c = rollingStiffness = e.c, the dashpot of `epsd`.
   static constexpr std::array engine_counterparts{EngineCounterpart{"liggghts", "rolling_friction epsd2"},
                                                   EngineCounterpart{"liggghts", "rolling_friction epsd"},
                                                   EngineCounterpart{"liggghts", "rolling_friction epsd3"}};
