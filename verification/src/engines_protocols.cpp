@@ -493,9 +493,12 @@ void objectivity(const EngineLaw& l, const std::string& work, std::vector<Verdic
   const double w_rel = 0.5 * f.theta_y / (Nq * dt);
   double worst = 0;
   std::string note;
-  for (int about_n = 0; about_n < 2; ++about_n) {
-    Deck d = pair_deck(std::string("objectivity_") + (about_n ? "n_" : "t_") + l.engine + "_" + model_of(l), dt);
-    d.body += gears(0.5 * w_rel, +1, Nq) + rigid(about_n ? "1 0 0" : "0 0 1", 0.5 * kPi, Nr, dt);
+  // n = x, the pre-loaded rolling torque along y: turns about z (a tangent ⊥ q0), y (the tangent
+  // along q0) and x (= n)
+  for (int axis : {2, 1, 0}) {
+    const char* ax = axis == 2 ? "0 0 1" : axis == 1 ? "0 1 0" : "1 0 0";
+    Deck d = pair_deck(std::string("objectivity_") + "xyz"[axis] + "_" + l.engine + "_" + model_of(l), dt);
+    d.body += gears(0.5 * w_rel, +1, Nq) + rigid(ax, 0.5 * kPi, Nr, dt);
     const std::vector<Frame> fr = engines::run_deck(l, p, d, work);
     // the rolling part of the torques: antisymmetric for equal radii, q_roll = (q_1 − q_2)/2 (a
     // tangential force gives both atoms the same torque, n × F_t R: it is removed so)
@@ -507,14 +510,17 @@ void objectivity(const EngineLaw& l, const std::string& work, std::vector<Verdic
     const auto q0 = roll(at(fr, Nq));  // end of the loading
     const auto q1 = roll(fr.back());
     const double M0 = std::hypot(q0[Col::TX], q0[Col::TY], q0[Col::TZ]);
-    // the loaded torque is along y; turned with the pair by +90°: about z, y → −x; about x (= n), y → z
-    const double ex = about_n ? 0.0 : -M0, ey = 0.0, ez = about_n ? M0 : 0.0;
+    // q0 turned with the pair by +90°: about z (x, y, z) → (−y, x, z), about y (x, y, z) → (z, y, −x),
+    // about x (x, y, z) → (x, −z, y); the new normal (from x): y, −z, x
+    const double qx = q0[Col::TX], qy = q0[Col::TY], qz = q0[Col::TZ];
+    const double ex = axis == 2 ? -qy : axis == 1 ? qz : qx;
+    const double ey = axis == 2 ? qx : axis == 1 ? qy : -qz;
+    const double ez = axis == 2 ? qz : axis == 1 ? -qx : qy;
     const double dev = std::hypot(q1[Col::TX] - ex, q1[Col::TY] - ey, q1[Col::TZ] - ez) / M0;
-    // the new normal: about z, x → y; about x, n stays x
-    const double n_comp = std::abs(about_n ? q1[Col::TX] : q1[Col::TY]) / M0;
+    const double n_comp = std::abs(axis == 2 ? q1[Col::TY] : axis == 1 ? q1[Col::TZ] : q1[Col::TX]) / M0;
     const double mag = std::hypot(q1[Col::TX], q1[Col::TY], q1[Col::TZ]) / M0 - 1;
     worst = std::max(worst, dev);
-    const std::string which = about_n ? "about n" : "about a tangent";
+    const std::string which = axis == 0 ? "about n" : axis == 1 ? "about the tangent along q0" : "about the tangent ⊥ q0";
     rec.add("pre-loaded torque after a rigid 90° turn " + which + ": |q − R q0|/|q0|", dev, 0.0, dev, "-",
             pass_fail(dev <= 1e-2),
             "rolling part (q_1 − q_2)/2; objective: it turns with the pair (0); a torque fixed in space: sqrt 2. Normal component |q·n|/|q0| = " +
