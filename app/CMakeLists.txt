@@ -27,4 +27,9 @@ if(BUILD_TESTING)
   add_test(NAME cli_kill_resume
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/kill_resume.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_work)
   set_tests_properties(cli_kill_resume PROPERTIES LABELS "robustness;cli" TIMEOUT 900)
+  # `rollbench verify --engine lammps|liggghts` on a small subset, physics asserted with stated
+  # tolerances (app/tests/engines.sh); SKIP (77) when lmp, liggghts or mpirun is missing
+  add_test(NAME engines_verify
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/engines.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/engines_work)
+  set_tests_properties(engines_verify PROPERTIES LABELS "engines;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()

@@ -19,9 +19,11 @@ namespace rollbench::app {
 
 namespace {
 // `--engine`: the engine battery, and the battery's own run of the counterpart laws for the table.
-void run_engine_verify(const std::string& engine, const std::vector<std::string>& protocols, const std::string& out) {
+void run_engine_verify(const std::string& engine, const std::vector<std::string>& laws,
+                       const std::vector<std::string>& protocols, const std::string& out) {
   verification::EngineOptions eo;
   eo.engine = engine;
+  eo.laws = laws;
   eo.protocols = protocols;
   eo.work_dir = out + "/engine_runs";
   eo.curve_dir = out + "/curves";
@@ -34,8 +36,8 @@ void run_engine_verify(const std::string& engine, const std::vector<std::string>
     throw CLI::ValidationError("verify", e.what());
   }
   verification::BatteryOptions bo;
-  for (const auto& l : verification::engine_laws(engine))
-    if (std::find(bo.laws.begin(), bo.laws.end(), l.counterpart) == bo.laws.end()) bo.laws.push_back(l.counterpart);
+  for (const auto& r : records)
+    if (std::find(bo.laws.begin(), bo.laws.end(), r.law) == bo.laws.end()) bo.laws.push_back(r.law);
   // the battery's own run of the protocols it has (the engine's defect checks have no own counterpart)
   for (const auto& p : protocols.empty() ? verification::engine_protocol_names() : protocols) {
     const auto& known = verification::protocol_names();
@@ -54,7 +56,9 @@ void add_verify_command(CLI::App& app) {
   static std::vector<std::string> laws, protocols;
   static std::string out = "out/verify";
   static std::string engine;
-  cmd->add_option("--law", laws, "law(s) to run (default: all); e.g. --law " + RollingLaws::name_with_label("M5"));
+  cmd->add_option("--law", laws,
+                  "law(s) to run (default: all); e.g. --law " + RollingLaws::name_with_label("M5") +
+                      "; with --engine the engine's law, e.g. --law sds, --law epsd2");
   cmd->add_option("--protocol", protocols, "protocol(s) to run (default: all); e.g. --protocol hysteresis");
   cmd->add_option("--out", out, "output folder")->capture_default_str();
   cmd->add_option("--engine", engine,
@@ -62,7 +66,7 @@ void add_verify_command(CLI::App& app) {
                   "verdicts_engines.md/csv/json beside rollbench's own counterparts");
   cmd->callback([] {
     if (!engine.empty()) {
-      run_engine_verify(engine, protocols, out);
+      run_engine_verify(engine, laws, protocols, out);
       return;
     }
     verification::BatteryOptions opt;

@@ -639,9 +639,23 @@ std::vector<VerdictRecord> run_engine_battery(const EngineOptions& o) {
   if (engine_binary(o.engine).empty())
     throw std::runtime_error("--engine " + o.engine + ": the binary '" + (o.engine == "lammps" ? "lmp" : "liggghts") +
                              "' is not on PATH (Debian package '" + o.engine + "'; ./run.sh installs it)");
+  std::vector<EngineLaw> laws;
+  for (const EngineLaw& l : engine_laws(o.engine))
+    if (o.laws.empty() || std::find(o.laws.begin(), o.laws.end(), l.keyword) != o.laws.end() ||
+        std::find(o.laws.begin(), o.laws.end(), model_of(l)) != o.laws.end())
+      laws.push_back(l);
+  for (const auto& name : o.laws) {
+    bool known = false;
+    std::string all;
+    for (const EngineLaw& l : engine_laws(o.engine)) {
+      known = known || name == l.keyword || name == model_of(l);
+      all += (all.empty() ? "" : ", ") + model_of(l);
+    }
+    if (!known) throw std::invalid_argument("--law '" + name + "' is not a " + o.engine + " law; allowed with --engine " + o.engine + ": " + all);
+  }
   const CurveWriter cw(o.curve_dir);
   std::vector<VerdictRecord> out;
-  for (const EngineLaw& l : engine_laws(o.engine)) {
+  for (const EngineLaw& l : laws) {
     for (const auto& proto : engine_protocol_names()) {
       auto wanted = [&](const char* q) {
         return o.protocols.empty() || std::find(o.protocols.begin(), o.protocols.end(), q) != o.protocols.end();

@@ -36,6 +36,7 @@ const std::vector<std::string>& engine_protocol_names();
 struct EngineOptions {
   std::string engine;                  // "lammps" | "liggghts"
   std::vector<std::string> protocols;  // empty: every engine protocol
+  std::vector<std::string> laws;       // empty: every engine law; else keywords ("rolling sds") or their last word ("sds", "epsd2")
   std::string work_dir;                // where each deck runs (a fresh sub-folder per run)
   std::string curve_dir;               // curve CSVs (empty: none)
 };
