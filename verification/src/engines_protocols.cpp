@@ -101,6 +101,13 @@ EngineParams engine_params(const EngineLaw& l, bool damped, double restitution) 
 
 double dt_ref() { return ref().t_contact() / 50.0; }
 
+// the last frame of step `step`
+const Frame& at(const std::vector<Frame>& fr, long step) {
+  for (auto it = fr.rbegin(); it != fr.rend(); ++it)
+    if (it->step == step) return *it;
+  throw std::runtime_error("no dump frame at step " + std::to_string(step));
+}
+
 struct Rec {
   const EngineLaw* law;
   const EngineParams* p;
@@ -141,18 +148,23 @@ struct BallRun {
   std::vector<Frame> frames;
 };
 
-BallRun ball_run(const EngineLaw& l, const EngineParams& p, const std::string& work, double dt, const std::string& tag) {
+// sliding start (rolling = false): ω = 0; beta: an incline (gravity (sin β, 0, −cos β)), v0 = 0 then
+BallRun ball_run(const EngineLaw& l, const EngineParams& p, const std::string& work, double dt, const std::string& tag,
+                 bool rolling = true, double beta = 0, double t_end = NAN) {
   const Reference& r = ref();
   const double t_ref = r.v0 / (5.0 / 7.0 * r.mu_r * r.g);
+  if (std::isnan(t_end)) t_end = t_ref + 0.6;
   Deck d;
   d.name = "ball_" + tag + "_" + l.engine + "_" + model_of(l);
   Atom a;
   a.d = 2 * r.R;
   a.rho = r.rho;
-  a.z = r.R - r.delta0();
-  a.vx = r.v0;
-  a.wy = r.v0 / r.R;  // rolling start: v + ω × (−R e_z) = 0
+  a.z = r.R - r.delta0() * std::cos(beta);
+  a.vx = beta == 0 ? r.v0 : 0.0;
+  a.wy = rolling && beta == 0 ? r.v0 / r.R : 0.0;  // rolling start: v + ω × (−R e_z) = 0
   d.atoms = {a};
+  d.gdir[0] = std::sin(beta);
+  d.gdir[2] = -std::cos(beta);
   d.box[0] = -2;
   d.box[1] = 2;
   d.box[2] = d.box[4] = -0.05;
@@ -160,7 +172,7 @@ BallRun ball_run(const EngineLaw& l, const EngineParams& p, const std::string& w
   d.wall = true;
   d.gravity = r.g;
   d.dt = dt;
-  const long steps = std::lround((t_ref + 0.6) / dt);
+  const long steps = std::lround(t_end / dt);
   d.body = "run " + std::to_string(steps) + "\n";
   BallRun b;
   b.frames = engines::run_deck(l, p, d, work);
@@ -251,6 +263,68 @@ void ball_stop(const EngineLaw& l, const std::string& work, const CurveWriter& c
          "a torque that flips every step has no static state (chatter)");
 }
 
+// ---- ball on plane, sliding start (docs/battery.md §B worked example) -------------------------
+void ball_slide_roll(const EngineLaw& l, const std::string& work, std::vector<VerdictRecord>& out) {
+  const Reference& r = ref();
+  const EngineParams p = engine_params(l, true, 0.5);
+  Rec rec{&l, &p, "ball_slide_roll", &out};
+  const double mu = r.mu, mr = r.mu_r, g = r.g, v0 = r.v0;
+  // t1 = 2 v0/(g(7μ − 5μ_r)), v1 = 5 v0 (μ − μ_r)/(7μ − 5μ_r), then rolling at (5/7) μ_r g
+  const double t1 = 2 * v0 / (g * (7 * mu - 5 * mr)), v1 = 5 * v0 * (mu - mr) / (7 * mu - 5 * mr);
+  const double x1 = v0 * t1 - 0.5 * mu * g * t1 * t1;
+  const double t_stop = t1 + v1 / (5.0 / 7.0 * mr * g), x_stop = x1 + v1 * v1 / (2 * 5.0 / 7.0 * mr * g);
+  const BallRun b = ball_run(l, p, work, dt_ref(), "slide", false, 0.0, t_stop + 0.3);
+  if (!b.stopped) {
+    rec.add("stop time, sliding start", NAN, t_stop, NAN, "s", "fail", "does not stop", true);
+    return;
+  }
+  const double et = std::abs(b.t_stop - t_stop) / t_stop, ex = std::abs(b.x_stop - x_stop) / x_stop;
+  rec.add("stop time, sliding start", b.t_stop, t_stop, et, "s", pass_fail(et <= 1e-2 && ex <= 1e-2),
+          "closed form t1 + v1/((5/7) μ_r g), t1 = 2 v0/(g(7μ − 5μ_r)) = " + fmt(t1, 5) + " s, v1 = " + fmt(v1, 5) +
+              " m/s; distance " + fmt(b.x_stop, 6) + " m vs " + fmt(x_stop, 6) + " m (error " + fmt(ex, 3) + "); tol 1 %",
+          true);
+}
+
+// ---- incline: hold at tan β = μ_r/2, roll at tan β = 2 μ_r (docs/battery.md §B) ----------------
+void incline_hold(const EngineLaw& l, const std::string& work, std::vector<VerdictRecord>& out) {
+  const Reference& r = ref();
+  const EngineParams p = engine_params(l, true, 0.5);
+  Rec rec{&l, &p, "incline_hold", &out};
+  const double lo = std::atan(0.5 * r.mu_r), hi = std::atan(2.0 * r.mu_r);
+  double rms[2], creep[2];
+  int flips = 0;
+  for (int h = 0; h < 2; ++h) {
+    const double dt = dt_ref() / (1 << h);
+    const BallRun b = ball_run(l, p, work, dt, h ? "hold_dt2" : "hold_dt", false, lo, 1.0);
+    double s2 = 0, xa = 0, xb = 0, prev = 0;
+    long n = 0, na = 0, nb = 0;
+    for (const Frame& fm : b.frames) {
+      const double t = static_cast<double>(fm.step) * dt;
+      if (t < 0.5) continue;
+      const double w = fm.atoms[0][Col::WY], tq = fm.atoms[0][Col::TY];
+      s2 += w * w;
+      ++n;
+      if (h == 0 && n > 1 && tq * prev < 0) ++flips;
+      prev = tq;
+      if (t < 0.75) { xa += fm.atoms[0][Col::X]; ++na; } else { xb += fm.atoms[0][Col::X]; ++nb; }
+    }
+    rms[h] = std::sqrt(s2 / std::max(n, 1L));
+    creep[h] = std::abs(xb / std::max(nb, 1L) - xa / std::max(na, 1L));
+  }
+  const Rest rest = classify_rest(rms[0], rms[1], creep[0], rms[0] * r.R * 0.5, 1e-6 * r.v0 / r.R, 1e-6 * r.R);
+  rec.add("hold at tan β = μ_r/2: RMS spin over 0.5-1 s", rms[0], 0.0, rms[0], "rad/s", pass_fail(rest != Rest::chatter),
+          std::string(rest_name(rest)) + "; RMS spin " + fmt(rms[0], 3) + " rad/s at Δt, " + fmt(rms[1], 3) +
+              " at Δt/2; window-mean drift " + fmt(creep[0], 3) + " m at Δt, " + fmt(creep[1], 3) +
+              " m at Δt/2; torque sign changes " + std::to_string(flips) + " (at rest: spin ≤ 1e-4 rad/s, drift ≤ 1e-8 m)",
+          true);
+  const BallRun a = ball_run(l, p, work, dt_ref(), "roll", false, hi, 0.8);
+  auto v_at = [&](double t) { return at(a.frames, std::lround(t / dt_ref())).atoms[0][Col::VX]; };
+  const double acc = (v_at(0.8) - v_at(0.4)) / 0.4, acc_ref = 5.0 / 7.0 * r.g * (std::sin(hi) - r.mu_r * std::cos(hi));
+  const double ea = std::abs(acc - acc_ref) / acc_ref;
+  rec.add("roll at tan β = 2 μ_r: acceleration", acc, acc_ref, ea, "m/s^2", pass_fail(ea <= 1e-2),
+          "closed form (5/7) g (sin β − μ_r cos β); tol 1 %");
+}
+
 // ---- a pair in gears: atoms 1 (x < 0) and 2 (x > 0) along x, spins ±w about y -------------------
 struct Pair {
   double delta = 0, a = 0, F_n = 0;
@@ -291,12 +365,6 @@ std::string gears(double w, int s, long steps, double x_left = NAN, double x_rig
   return "fix sl " + gl + " move rotate " + fmt(x_left, 12) + " 0 0 " + axl + " " + fmt(P, 12) + "\n" + "fix sr " + gr +
          " move rotate " + fmt(x_right, 12) + " 0 0 " + axr + " " + fmt(P, 12) + "\nrun " + std::to_string(steps) +
          "\nunfix sl\nunfix sr\n";
-}
-// the last frame of step `step`
-const Frame& at(const std::vector<Frame>& fr, long step) {
-  for (auto it = fr.rbegin(); it != fr.rend(); ++it)
-    if (it->step == step) return *it;
-  throw std::runtime_error("no dump frame at step " + std::to_string(step));
 }
 // rigid rotation of the pair about the axis `axis` through the origin by `angle` in `steps`
 std::string rigid(const std::string& axis, double angle, long steps, double dt) {
@@ -600,8 +668,8 @@ void swap(const EngineLaw& l, const std::string& work, std::vector<VerdictRecord
 }  // namespace
 
 const std::vector<std::string>& engine_protocol_names() {
-  static const std::vector<std::string> p{"ball_stop", "chatter", "hysteresis", "viscous_cap", "objectivity", "swap",
-                                          "wall_vs_sphere"};
+  static const std::vector<std::string> p{"ball_stop", "chatter", "ball_slide_roll", "incline_hold", "hysteresis",
+                                          "viscous_cap", "objectivity", "swap", "wall_vs_sphere"};
   return p;
 }
 
@@ -664,6 +732,8 @@ std::vector<VerdictRecord> run_engine_battery(const EngineOptions& o) {
       if (!wanted(proto.c_str()) && !(proto == "ball_stop" && wanted("chatter"))) continue;
       try {
         if (proto == "ball_stop") ball_stop(l, o.work_dir, cw, out);
+        else if (proto == "ball_slide_roll") ball_slide_roll(l, o.work_dir, out);
+        else if (proto == "incline_hold") incline_hold(l, o.work_dir, out);
         else if (proto == "hysteresis") hysteresis(l, o.work_dir, cw, out);
         else if (proto == "viscous_cap") viscous_cap(l, o.work_dir, out);
         else if (proto == "wall_vs_sphere") wall_vs_sphere(l, o.work_dir, out);

@@ -52,7 +52,9 @@ std::string deck_text(const EngineLaw& law, const EngineParams& p, const Deck& d
   if (d.mpi_ranks > 1) o << "processors " << d.mpi_ranks << " 1 1\n";
   o << "read_data data.txt\nneighbor 0.002 nsq\nneigh_modify delay 0 every 1 check yes\n";
   o << contact_setup(law, p, d.wall);
-  if (d.gravity != 0) o << "fix grav all gravity " << num(d.gravity) << " vector 0 0 -1\n";
+  if (d.gravity != 0)
+    o << "fix grav all gravity " << num(d.gravity) << " vector " << num(d.gdir[0]) << " " << num(d.gdir[1]) << " "
+      << num(d.gdir[2]) << "\n";
   if (d.integrate && d.integrate_ids.empty()) o << "fix integ all nve/sphere\n";
   if (d.integrate && !d.integrate_ids.empty()) o << "group mobile id " << d.integrate_ids << "\nfix integ mobile nve/sphere\n";
   o << "timestep " << num(d.dt) << "\n";

@@ -42,7 +42,8 @@ struct Deck {
   std::vector<Atom> atoms;
   double box[6] = {-0.1, 0.1, -0.1, 0.1, -0.1, 0.1};
   bool wall = false;             // a wall at z = 0 with the same contact law
-  double gravity = 0;            // m/s² along −z
+  double gravity = 0;            // m/s², along gdir
+  double gdir[3] = {0, 0, -1};   // direction of gravity (an incline: (sin β, 0, −cos β))
   bool integrate = true;         // fix nve/sphere (false: atoms move only by fix move)
   std::string integrate_ids;     // non-empty: only these atom ids are integrated (e.g. "1"), the others stay fixed
   bool periodic = true;          // boundary p p p (or p p f with a wall); false: f f f
