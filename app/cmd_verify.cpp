@@ -43,6 +43,13 @@ void run_engine_verify(const std::string& engine, const std::vector<std::string>
     const auto& known = verification::protocol_names();
     if (std::find(known.begin(), known.end(), p) != known.end()) bo.protocols.push_back(p);
   }
+  // the engine's pair loop (gears, equal radii) is the battery's hysteresis_ss; ball_stop writes the
+  // battery's ball curve (sliding start) that the engine's is plotted with
+  if (std::find(bo.protocols.begin(), bo.protocols.end(), "hysteresis") != bo.protocols.end()) bo.protocols.push_back("hysteresis_ss");
+  if (std::find(bo.protocols.begin(), bo.protocols.end(), "ball_slide_roll") != bo.protocols.end() &&
+      std::find(bo.protocols.begin(), bo.protocols.end(), "ball_stop") == bo.protocols.end())
+    bo.protocols.push_back("ball_stop");
+  bo.curve_dir = out + "/curves_rollbench";
   if (!bo.protocols.empty()) own = verification::run_battery(bo);
   std::cout << verification::format_engine_table(records);
   const auto files = verification::write_engine_outputs(records, own, out);

@@ -1,6 +1,7 @@
 // rollbench — the engine verdict table and files (engines.hpp): rows = engine law, columns =
 // protocols, each cell the engine law's headline verdict beside rollbench's own counterpart's.
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -50,7 +51,9 @@ Table make_table(const std::vector<VerdictRecord>& rec, const std::vector<Verdic
   for (const auto& row : t.rows)
     for (const auto& o : own)
       if (o.engine.empty() && o.law == t.counterpart[row]) {
-        auto& c = t.own_cell[{row, o.protocol}];
+        // the engine's hysteresis is a pair in gears: the battery's sphere–sphere loop
+        auto& c = t.own_cell[{row, o.protocol == "hysteresis_ss" ? "hysteresis" : o.protocol}];
+        if (o.protocol == "hysteresis") continue;
         c = worse(c, o.verdict);
       }
   return t;
@@ -108,7 +111,8 @@ std::vector<std::string> write_engine_outputs(const std::vector<VerdictRecord>& 
   md << "# rollbench verify --engine: the battery against the engines' rolling laws\n\n"
         "Rows: engine laws; columns: protocols. A cell is `engine / rollbench`: the engine law's worst verdict, then\n"
         "that of rollbench's own counterpart law (the law whose trait `engine_counterparts` names the engine law),\n"
-        "from the battery's run of the same protocol (`-`: not run). Figures and closed forms are the battery's.\n\n";
+        "from the battery's run of the same protocol (`-`: not run; for `hysteresis`, the battery's sphere–sphere\n"
+        "loops `hysteresis_ss`, the engine's being a pair in gears). Figures and closed forms are the battery's.\n\n";
   md << "| engine law | rollbench counterpart |";
   for (const auto& p : engine_protocol_names()) md << " " << p << " |";
   md << "\n|---|---|";
@@ -133,6 +137,56 @@ std::vector<std::string> write_engine_outputs(const std::vector<VerdictRecord>& 
   }
   write_file_atomic(out_dir + "/verdicts_engines.md", md.str());
   written.push_back(out_dir + "/verdicts_engines.md");
+  // plots: engine and rollbench curves on the same axes (gnuplot, when installed)
+  namespace fs = std::filesystem;
+  const std::string cu = out_dir + "/curves", own_cu = out_dir + "/curves_rollbench";
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    written.push_back("(gnuplot not found: engine plots skipped)");
+    return written;
+  }
+  std::ostringstream gp;
+  gp << "set datafile separator ','\nset terminal pngcairo size 1600,900 font ',9' noenhanced\nset key top right\n";
+  std::vector<std::string> outs;
+  for (const char* kind : {"loop", "slide"}) {
+    std::vector<std::pair<std::string, std::string>> panels;  // engine file, rollbench file
+    for (const auto& row : t.rows) {
+      const auto sp = row.find(' ');
+      const std::string engine = row.substr(0, sp), kw = row.substr(sp + 1);
+      const std::string model = kw.substr(kw.rfind(' ') + 1);
+      const std::string ef = cu + "/engine_" + kind + "_" + engine + "_" + model + ".csv";
+      const std::string law = t.counterpart.at(row);
+      const std::string of = std::string(kind) == "loop" ? own_cu + "/hysteresis_ss_" + law + "_equal_gears.csv"
+                                                         : own_cu + "/ball_" + law + ".csv";
+      if (fs::exists(ef)) panels.push_back({ef, fs::exists(of) ? of : ""});
+    }
+    if (panels.empty()) continue;
+    const std::string png = out_dir + "/engines_" + kind + ".png";
+    outs.push_back(png);
+    gp << "set output '" << png << "'\nset multiplot layout 1," << panels.size() << " title '"
+       << (std::string(kind) == "loop" ? "pair in gears: torque conjugate to theta_rel vs theta_rel, cycle 2 (engine, rollbench hysteresis_ss)"
+                                       : "ball launched sliding: v vs t (engine, rollbench, closed form)")
+       << "'\n";
+    for (const auto& [ef, of] : panels) {
+      const std::string name = fs::path(ef).stem().string();
+      gp << "set title '" << name << "'\n";
+      if (std::string(kind) == "loop") {
+        gp << "set xlabel 'theta_rel (rad)'\nset ylabel 'M (N m)'\nplot '" << ef << "' using 1:2 with lines lw 2 title 'engine'";
+        if (!of.empty()) gp << ", '" << of << "' using 1:2 with lines dt 2 lw 2 lc 'black' title 'rollbench'";
+      } else {
+        gp << "set xlabel 't (s)'\nset ylabel 'v (m/s)'\nplot '" << ef << "' using 1:2 with lines lw 2 title 'engine'";
+        if (!of.empty())
+          gp << ", '" << of << "' using 1:2 with lines dt 2 lw 2 lc 'black' title 'rollbench', '' using 1:4 with lines dt 3 lc 'red' title 'closed form'";
+      }
+      gp << "\n";
+    }
+    gp << "unset multiplot\n";
+  }
+  if (outs.empty()) return written;
+  const std::string script = out_dir + "/plots_engines.gnuplot";
+  write_file_atomic(script, gp.str());
+  const std::string cmd = "gnuplot '" + script + "' >'" + out_dir + "/plots_engines.log' 2>&1";
+  if (std::system(cmd.c_str()) == 0) written.insert(written.end(), outs.begin(), outs.end());
+  else written.push_back("(gnuplot failed: see " + out_dir + "/plots_engines.log)");
   return written;
 }
 

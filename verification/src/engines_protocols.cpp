@@ -264,7 +264,7 @@ void ball_stop(const EngineLaw& l, const std::string& work, const CurveWriter& c
 }
 
 // ---- ball on plane, sliding start (docs/battery.md §B worked example) -------------------------
-void ball_slide_roll(const EngineLaw& l, const std::string& work, std::vector<VerdictRecord>& out) {
+void ball_slide_roll(const EngineLaw& l, const std::string& work, const CurveWriter& cw, std::vector<VerdictRecord>& out) {
   const Reference& r = ref();
   const EngineParams p = engine_params(l, true, 0.5);
   Rec rec{&l, &p, "ball_slide_roll", &out};
@@ -274,6 +274,13 @@ void ball_slide_roll(const EngineLaw& l, const std::string& work, std::vector<Ve
   const double x1 = v0 * t1 - 0.5 * mu * g * t1 * t1;
   const double t_stop = t1 + v1 / (5.0 / 7.0 * mr * g), x_stop = x1 + v1 * v1 / (2 * 5.0 / 7.0 * mr * g);
   const BallRun b = ball_run(l, p, work, dt_ref(), "slide", false, 0.0, t_stop + 0.3);
+  if (cw.enabled()) {  // the battery's ball curve (ball_<law>.csv) has the same run: same axes
+    std::vector<std::vector<double>> rows;
+    for (std::size_t k = 0; k < b.frames.size(); k += 100)
+      rows.push_back({static_cast<double>(b.frames[k].step) * dt_ref(), b.frames[k].atoms[0][Col::VX],
+                      b.frames[k].atoms[0][Col::WY] * r.R});
+    cw.write("engine_slide_" + l.engine + "_" + model_of(l) + ".csv", "t_s,v_engine,spin_times_R_engine", rows);
+  }
   if (!b.stopped) {
     rec.add("stop time, sliding start", NAN, t_stop, NAN, "s", "fail", "does not stop", true);
     return;
@@ -394,7 +401,18 @@ void hysteresis(const EngineLaw& l, const std::string& work, const CurveWriter& 
   const EngineParams p = engine_params(l, false, 1.0);
   Rec rec{&l, &p, "hysteresis", &out};
   const LoopForm f = counterpart_form(l, p);
-  const double theta_y = std::isfinite(f.theta_y) ? f.theta_y : ref().theta_ref();
+  // amplitude basis as the battery's hysteresis_ss: the law's θ_y, or θ_y0 of the matched springs (pair_law_form)
+  double theta_y = f.theta_y;
+  if (!std::isfinite(theta_y)) {
+    const auto cases = build_cases({l.counterpart});
+    PairPoint pp;
+    pp.R_i = pp.R_j = ref().R;
+    pp.delta = pair_point().delta;
+    pp.F_n = pp.F_el = pp.F_lim = pair_point().F_n;
+    pp.k_n = ref().k_n;
+    theta_y = cases.empty() ? NAN : pair_law_form(cases[0], pp, motion_gears(pp)).theta_y0;
+    if (!std::isfinite(theta_y)) theta_y = ref().theta_ref();
+  }
   const double theta_a = 5 * theta_y, dt = dt_ref();
   const long Nq = 400;  // steps per quarter cycle: Δθ = θ_a/400
   const double w_rel = theta_a / (Nq * dt), w = 0.5 * w_rel;
@@ -413,9 +431,10 @@ void hysteresis(const EngineLaw& l, const std::string& work, const CurveWriter& 
     theta += (a1[Col::WY] - a2[Col::WY]) * dt;
     if (fm.step > 5 * Nq && fm.step <= 9 * Nq) W2 += -P * dt;
     M_peak = std::max(M_peak, std::abs(a1[Col::TY]));
-    if (fm.step % 4 == 0) rows.push_back({theta, -a1[Col::TY]});
+    // the torque conjugate to θ_rel, (q_1·ω_1 + q_2·ω_2)/(ω_1 − ω_2) (as the battery's hysteresis_ss curves)
+    if (fm.step > 5 * Nq && fm.step <= 9 * Nq && fm.step % 4 == 0) rows.push_back({theta, P / (a1[Col::WY] - a2[Col::WY])});
   }
-  if (cw.enabled()) cw.write("engine_loop_" + l.engine + "_" + model_of(l) + ".csv", "theta_rel_rad,torque_on_1_Nm", rows);
+  if (cw.enabled()) cw.write("engine_loop_" + l.engine + "_" + model_of(l) + ".csv", "theta_rel_rad,torque_conjugate_Nm", rows);
   const double W_ref = f.loop_work(theta_a, w_rel);
   const double e = std::abs(W2 - W_ref) / std::abs(W_ref);
   rec.add("loop area, cycle 2 (gears, triangle ±5 θ_y)", W2, W_ref, e, "J", pass_fail(e <= 1e-2),
@@ -732,7 +751,7 @@ std::vector<VerdictRecord> run_engine_battery(const EngineOptions& o) {
       if (!wanted(proto.c_str()) && !(proto == "ball_stop" && wanted("chatter"))) continue;
       try {
         if (proto == "ball_stop") ball_stop(l, o.work_dir, cw, out);
-        else if (proto == "ball_slide_roll") ball_slide_roll(l, o.work_dir, out);
+        else if (proto == "ball_slide_roll") ball_slide_roll(l, o.work_dir, cw, out);
         else if (proto == "incline_hold") incline_hold(l, o.work_dir, out);
         else if (proto == "hysteresis") hysteresis(l, o.work_dir, cw, out);
         else if (proto == "viscous_cap") viscous_cap(l, o.work_dir, out);
