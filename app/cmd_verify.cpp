@@ -51,6 +51,10 @@ void run_engine_verify(const std::string& engine, const std::vector<std::string>
     bo.protocols.push_back("ball_stop");
   bo.curve_dir = out + "/curves_rollbench";
   if (!bo.protocols.empty()) own = verification::run_battery(bo);
+  for (const auto& r : records)
+    if (r.figure == "engine run failed")
+      std::cerr << "rollbench verify --engine: " << r.engine << " " << r.engine_law << ", protocol " << r.protocol << ": "
+                << r.note.substr(0, r.note.find(" | mapping: ")) << "\n";
   std::cout << verification::format_engine_table(records);
   const auto files = verification::write_engine_outputs(records, own, out);
   std::cout << "\nengine battery (" << engine << "): " << records.size() << " records; written:\n";

@@ -615,7 +615,7 @@ void objectivity(const EngineLaw& l, const std::string& work, std::vector<Verdic
                 " steps; tol 1e-2 (first order in the turn per step)");
     note += which + " " + fmt(dev, 3) + "; normal component " + fmt(n_comp, 3) + "; ";
   }
-  rec.add("worst |q − R q0|/|q0| of the two rigid turns", worst, 0.0, worst, "-", pass_fail(worst <= 1e-2), note, true);
+  rec.add("worst |q − R q0|/|q0| of the three rigid turns", worst, 0.0, worst, "-", pass_fail(worst <= 1e-2), note, true);
 }
 
 // ---- processor boundary and i↔j swap ---------------------------------------------------------
