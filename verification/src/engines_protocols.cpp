@@ -565,6 +565,54 @@ void wall_vs_sphere(const EngineLaw& l, const std::string& work, std::vector<Ver
               fmt(d_pair, 5) + " m (a wall with E* = E/(1−ν²) gives the ratio 2^{-2/3} = 0.63); E = 1e7 Pa, ν = 0.3; tol 1 %");
 }
 
+// ---- normal-load cycling with a loaded rolling spring (docs/battery.md §A5) --------------------
+// Gears load the spring to θ_y/2; the spins are stopped (a rotation about the own centre with a
+// period of 1e12 s); atom 2 then wiggles along n with an amplitude of 0.9 δ0 for two periods (F_n
+// down to 0.1 F_n0: the limit falls below the stored torque); then gears unload by the same
+// rotation. Passive: the work done on the rolling channel W = −Σ(q_1·ω_1 + q_2·ω_2)Δt is at least the
+// energy left in the spring, |q_end|²/(2 k), with k the measured loading slope.
+void normal_cycling(const EngineLaw& l, const std::string& work, std::vector<VerdictRecord>& out) {
+  const EngineParams p = engine_params(l, false, 1.0);
+  Rec rec{&l, &p, "normal_cycling", &out};
+  const LoopForm f = counterpart_form(l, p);
+  const double theta_y = std::isfinite(f.theta_y) ? f.theta_y : ref().theta_ref();
+  const double dt = dt_ref();
+  const long Nq = 200, Nw = 1000;
+  const double w_rel = 0.5 * theta_y / (Nq * dt);
+  const Pair q = pair_point();
+  Deck d = pair_deck("normal_cycling_" + l.engine + "_" + model_of(l), dt);
+  const std::string stop = "fix z1 a1 move rotate " + fmt(-q.a, 12) + " 0 0 0 1 0 1e12\nfix z2 a2 move rotate " + fmt(q.a, 12) +
+                           " 0 0 0 1 0 1e12\nrun 1\nunfix z1\nunfix z2\n";
+  d.body += gears(0.5 * w_rel, +1, Nq) + stop + "fix wig a2 move wiggle " + fmt(0.9 * q.delta, 12) + " 0 0 " +
+            fmt(0.5 * Nw * dt, 12) + "\nrun " + std::to_string(Nw) + "\nunfix wig\n" + gears(0.5 * w_rel, -1, Nq);
+  const std::vector<Frame> fr = engines::run_deck(l, p, d, work);
+  double W = 0, theta = 0, M_load = 0, Fmin_ratio = 1;
+  for (const Frame& fm : fr) {
+    if (fm.step == 0) continue;
+    const auto &a1 = fm.atoms[0], &a2 = fm.atoms[1];
+    W += -(a1[Col::TY] * a1[Col::WY] + a2[Col::TY] * a2[Col::WY]) * dt;
+    theta += (a1[Col::WY] - a2[Col::WY]) * dt;
+    if (fm.step == Nq) M_load = 0.5 * std::abs(a1[Col::TY] - a2[Col::TY]);
+    const double gap = 2 * ref().R - (a2[Col::X] - a1[Col::X]);
+    Fmin_ratio = std::min(Fmin_ratio, gap / q.delta);
+  }
+  const double theta_load = 0.5 * theta_y;
+  const double k = M_load / theta_load;
+  const Frame& last = fr.back();
+  const double M_end = 0.5 * std::abs(last.atoms[0][Col::TY] - last.atoms[1][Col::TY]);
+  // a law without a spring (cdt) stores nothing: the energy left is 0, the scale M θ_load
+  const bool spring = f.response == Response::elastic_plastic;
+  const double E_end = spring && k > 0 ? M_end * M_end / (2 * k) : 0.0;
+  const double E_load = spring ? 0.5 * M_load * theta_load : M_load * theta_load;
+  const double created = (E_end - W) / std::max(E_load, 1e-300);
+  rec.add("energy created over the cycle (E_end − W)/E_load", created, 0.0, created, "-", pass_fail(created <= 1e-6),
+          "W = " + fmt(W, 4) + " J on the rolling channel, spring energy left " + fmt(E_end, 4) + " J (|q_end| = " +
+              fmt(M_end, 4) + " N·m, " + (spring ? "k = " + fmt(k, 4) + " N·m/rad measured" : std::string("no spring")) +
+              "), load scale " + fmt(E_load, 4) +
+              " J; F_n down to " + fmt(Fmin_ratio, 3) + " F_n0 by the wiggle; ≤ 1e-6: no energy created",
+          true);
+}
+
 // ---- objectivity: pre-load to θ_y/2, then turn the pair rigidly by 90° about a tangent or n ------
 void objectivity(const EngineLaw& l, const std::string& work, std::vector<VerdictRecord>& out) {
   const EngineParams p = engine_params(l, false, 1.0);
@@ -687,8 +735,8 @@ void swap(const EngineLaw& l, const std::string& work, std::vector<VerdictRecord
 }  // namespace
 
 const std::vector<std::string>& engine_protocol_names() {
-  static const std::vector<std::string> p{"ball_stop", "chatter", "ball_slide_roll", "incline_hold", "hysteresis",
-                                          "viscous_cap", "objectivity", "swap", "wall_vs_sphere"};
+  static const std::vector<std::string> p{"ball_stop",   "chatter",        "ball_slide_roll", "incline_hold", "hysteresis",
+                                          "viscous_cap", "normal_cycling", "objectivity",     "swap",         "wall_vs_sphere"};
   return p;
 }
 
@@ -755,6 +803,7 @@ std::vector<VerdictRecord> run_engine_battery(const EngineOptions& o) {
         else if (proto == "incline_hold") incline_hold(l, o.work_dir, out);
         else if (proto == "hysteresis") hysteresis(l, o.work_dir, cw, out);
         else if (proto == "viscous_cap") viscous_cap(l, o.work_dir, out);
+        else if (proto == "normal_cycling") normal_cycling(l, o.work_dir, out);
         else if (proto == "wall_vs_sphere") wall_vs_sphere(l, o.work_dir, out);
         else if (proto == "objectivity") objectivity(l, o.work_dir, out);
         else if (proto == "swap") swap(l, o.work_dir, out);
