@@ -99,7 +99,7 @@ EngineParams engine_params(const EngineLaw& l, bool damped, double restitution) 
   return p;
 }
 
-double dt_ref() { return ref().t_contact() / 50.0; }
+double dt_ref() { return ref().ball_dt(); }  // t_c/50 for the reference contact
 
 // the last frame of step `step`
 const Frame& at(const std::vector<Frame>& fr, long step) {
@@ -218,7 +218,7 @@ BallRun ball_run(const EngineLaw& l, const EngineParams& p, const std::string& w
 
 void ball_stop(const EngineLaw& l, const std::string& work, const CurveWriter& cw, std::vector<VerdictRecord>& out) {
   const Reference& r = ref();
-  const EngineParams p = engine_params(l, true, 0.5);
+  const EngineParams p = engine_params(l, true, ref().e);
   Rec rec{&l, &p, "ball_stop", &out};
   const double t_ref = r.v0 / (5.0 / 7.0 * r.mu_r * r.g), x_ref = r.v0 * r.v0 / (2 * 5.0 / 7.0 * r.mu_r * r.g);
   const BallRun b = ball_run(l, p, work, dt_ref(), "dt");
@@ -266,7 +266,7 @@ void ball_stop(const EngineLaw& l, const std::string& work, const CurveWriter& c
 // ---- ball on plane, sliding start (docs/battery.md §B worked example) -------------------------
 void ball_slide_roll(const EngineLaw& l, const std::string& work, const CurveWriter& cw, std::vector<VerdictRecord>& out) {
   const Reference& r = ref();
-  const EngineParams p = engine_params(l, true, 0.5);
+  const EngineParams p = engine_params(l, true, ref().e);
   Rec rec{&l, &p, "ball_slide_roll", &out};
   const double mu = r.mu, mr = r.mu_r, g = r.g, v0 = r.v0;
   // t1 = 2 v0/(g(7μ − 5μ_r)), v1 = 5 v0 (μ − μ_r)/(7μ − 5μ_r), then rolling at (5/7) μ_r g
@@ -295,7 +295,7 @@ void ball_slide_roll(const EngineLaw& l, const std::string& work, const CurveWri
 // ---- incline: hold at tan β = μ_r/2, roll at tan β = 2 μ_r (docs/battery.md §B) ----------------
 void incline_hold(const EngineLaw& l, const std::string& work, std::vector<VerdictRecord>& out) {
   const Reference& r = ref();
-  const EngineParams p = engine_params(l, true, 0.5);
+  const EngineParams p = engine_params(l, true, ref().e);
   Rec rec{&l, &p, "incline_hold", &out};
   const double lo = std::atan(0.5 * r.mu_r), hi = std::atan(2.0 * r.mu_r);
   double rms[2], creep[2];
@@ -539,7 +539,7 @@ WallRun wall_or_sphere(const EngineLaw& l, const EngineParams& p, const std::str
 
 void wall_vs_sphere(const EngineLaw& l, const std::string& work, std::vector<VerdictRecord>& out) {
   const Reference& r = ref();
-  const EngineParams p = engine_params(l, true, 0.5);
+  const EngineParams p = engine_params(l, true, ref().e);
   Rec rec{&l, &p, "wall_vs_sphere", &out};
   const WallRun w = wall_or_sphere(l, p, work, false, "linear"), s = wall_or_sphere(l, p, work, true, "linear");
   const double a_ref = 5.0 / 7.0 * r.mu_r * r.g;
