@@ -32,4 +32,9 @@ if(BUILD_TESTING)
   add_test(NAME cli_fabric
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/fabric_cli.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/fabric_cli_work)
   set_tests_properties(cli_fabric PROPERTIES LABELS "assemblies;cli;fabric" TIMEOUT 300)
+  # `rollbench verify --engine lammps|liggghts` on a small subset, physics asserted with stated
+  # tolerances (app/tests/engines.sh); SKIP (77) when lmp, liggghts or mpirun is missing
+  add_test(NAME engines_verify
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/engines.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/engines_work)
+  set_tests_properties(engines_verify PROPERTIES LABELS "engines;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
