@@ -37,4 +37,8 @@ if(BUILD_TESTING)
   add_test(NAME engines_verify
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/engines.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/engines_work)
   set_tests_properties(engines_verify PROPERTIES LABELS "engines;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
+  # one user parameter file in rollbench and in LAMMPS (app/tests/engines_params.sh); SKIP (77) without lmp
+  add_test(NAME engines_params
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/engines_params.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/engines_params_work)
+  set_tests_properties(engines_params PROPERTIES LABELS "engines;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()

@@ -4,8 +4,10 @@
 // harness error; a law's failed verdict is a result.
 // `rollbench verify --params FILE`: the same battery for a user's law and parameters on the
 // user's contact (docs/battery.md §F); DIR also gets params.json, the file as run (defaults filled).
-// `rollbench verify --engine lammps|liggghts`: the battery against the engines' rolling laws
-// (docs/battery.md §E); DIR gets verdicts_engines.md/csv/json and the engine runs' folders.
+// `rollbench verify --engine lammps|liggghts`: the battery against the engines' rolling and
+// twisting laws (docs/battery.md §E); DIR gets verdicts_engines.md/csv/json and the engine runs'
+// folders. With --params FILE: the user's law (mapped to the engine's through its trait) on the
+// user's contact, in the engine and in rollbench side by side.
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -25,8 +27,16 @@ namespace rollbench::app {
 namespace {
 // `--engine`: the engine battery, and the battery's own run of the counterpart laws for the table.
 void run_engine_verify(const std::string& engine, const std::vector<std::string>& laws,
-                       const std::vector<std::string>& protocols, const std::string& out) {
+                       const std::vector<std::string>& protocols, const std::string& out, const std::string& params_file) {
   verification::EngineOptions eo;
+  if (!params_file.empty()) {
+    try {
+      eo.user = verification::read_user_case(params_file);
+      std::cout << verification::describe_user_contact(*eo.user) << "\n";
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("verify", e.what());
+    }
+  }
   eo.engine = engine;
   eo.laws = laws;
   eo.protocols = protocols;
@@ -41,8 +51,10 @@ void run_engine_verify(const std::string& engine, const std::vector<std::string>
     throw CLI::ValidationError("verify", e.what());
   }
   verification::BatteryOptions bo;
-  for (const auto& r : records)
-    if (std::find(bo.laws.begin(), bo.laws.end(), r.law) == bo.laws.end()) bo.laws.push_back(r.law);
+  bo.user = eo.user;  // a user's case: the battery's own run is the user's law on the user's contact
+  if (!bo.user)
+    for (const auto& r : records)
+      if (std::find(bo.laws.begin(), bo.laws.end(), r.law) == bo.laws.end()) bo.laws.push_back(r.law);
   // the battery's own run of the protocols it has (the engine's defect checks have no own counterpart)
   for (const auto& p : protocols.empty() ? verification::engine_protocol_names() : protocols) {
     const auto& known = verification::protocol_names();
@@ -61,7 +73,12 @@ void run_engine_verify(const std::string& engine, const std::vector<std::string>
       std::cerr << "rollbench verify --engine: " << r.engine << " " << r.engine_law << ", protocol " << r.protocol << ": "
                 << r.note.substr(0, r.note.find(" | mapping: ")) << "\n";
   std::cout << verification::format_engine_table(records);
-  const auto files = verification::write_engine_outputs(records, own, out);
+  auto files = verification::write_engine_outputs(records, own, out);
+  if (eo.user) {
+    const std::string p = out + "/params.json";
+    write_file_atomic(p, verification::user_case_json(*eo.user));
+    files.push_back(p);
+  }
   std::cout << "\nengine battery (" << engine << "): " << records.size() << " records; written:\n";
   for (const auto& f : files) std::cout << "  " << f << "\n";
 }
@@ -84,11 +101,10 @@ void add_verify_command(CLI::App& app) {
       ->excludes("--law");
   cmd->add_option("--engine", engine,
                   "run the battery against an engine's rolling laws (lammps | liggghts; docs/battery.md E): "
-                  "verdicts_engines.md/csv/json beside rollbench's own counterparts")
-      ->excludes("--params");
+                  "verdicts_engines.md/csv/json beside rollbench's own counterparts; with --params: your law and contact");
   cmd->callback([] {
     if (!engine.empty()) {
-      run_engine_verify(engine, laws, protocols, out);
+      run_engine_verify(engine, laws, protocols, out, params_file);
       return;
     }
     verification::BatteryOptions opt;

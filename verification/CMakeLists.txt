@@ -2,7 +2,7 @@
 # (label `verification`).
 add_library(rollbench_verification STATIC src/law_table.cpp src/protocols_pair.cpp src/protocols_cycle.cpp
   src/protocols_ball.cpp src/protocols_ss.cpp src/battery.cpp src/user_case.cpp src/engines_run.cpp
-  src/engines_protocols.cpp src/engines_output.cpp)
+  src/engines_protocols.cpp src/engines_output.cpp src/engines_twisting.cpp)
 target_include_directories(rollbench_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rollbench_verification PUBLIC rollbench_singlecontact PRIVATE nlohmann_json::nlohmann_json
   rollbench_warnings)

@@ -5,7 +5,12 @@
 #   LAMMPS rolling sds, gears loop: area within 1 % of 4 μ_r R* F_n (θ_a − θ_y) (the counterpart's loop_form);
 #   LAMMPS rolling sds, one rank and swapped atom order: the frozen torques stay within 1e-6;
 #   LIGGGHTS epsd2 and cdt, gears loop: area within 1 % of their closed forms;
-#   LIGGGHTS cdt, ball on plane: stop time within 1 %.
+#   LIGGGHTS cdt, ball on plane: stop time within 1 %;
+#   LAMMPS twisting sds and twisting marshall, twist loop (opposite spins about n): area within 1 %
+#   of 4 M_m (θ_a − θ_y) of their counterparts luding_torsion, marshall_twist; one rank and swapped
+#   atom order: the frozen twist torques stay within 1e-6; the rigid turn about the tangent z
+#   carries the stored twist torque (1e-2). The turn about the tangent y and mpirun -np 2 are
+#   findings (printed, not asserted).
 # Exits 77 (ctest SKIP) naming the missing binary when lmp, liggghts or mpirun is not on PATH.
 set -u
 rb="$1"; work="$2"
@@ -16,7 +21,7 @@ for b in lmp liggghts mpirun; do
   fi
 done
 rm -rf "$work"; mkdir -p "$work"
-"$rb" verify --engine lammps --law sds --protocol ball_stop hysteresis swap --out "$work/lammps" > "$work/lammps.log" 2>&1 \
+"$rb" verify --engine lammps --law sds marshall --protocol ball_stop hysteresis swap objectivity --out "$work/lammps" > "$work/lammps.log" 2>&1 \
   || { echo "FAIL: rollbench verify --engine lammps exited non-zero"; cat "$work/lammps.log"; exit 1; }
 "$rb" verify --engine liggghts --law epsd2 cdt --protocol ball_stop hysteresis --out "$work/liggghts" > "$work/liggghts.log" 2>&1 \
   || { echo "FAIL: rollbench verify --engine liggghts exited non-zero"; cat "$work/liggghts.log"; exit 1; }
@@ -48,6 +53,15 @@ print(f"info lammps rolling sds: processor boundary (mpirun -np 2) deviation {np
 check(figure(G, "rolling_friction epsd2", "loop area, cycle 2"), 1e-2, "loop area vs 4 mu_r R* F_n (theta_a - theta_y)")
 check(figure(G, "rolling_friction cdt", "loop area, cycle 2"), 1e-2, "loop area vs 4 mu_r R* F_n theta_a")
 check(figure(G, "rolling_friction cdt", "stop time, sphere, rolling start"), 1e-2, "stop time vs v0/((5/7) mu_r g)")
-print(f"{8 - fails if fails <= 8 else 0} passed, {fails} failed")
+for tw in ("twisting sds", "twisting marshall"):
+    check(figure(L, tw, "twist loop area, cycle 2"), 1e-2, "twist loop area vs 4 M_m (theta_a - theta_y)")
+    check(figure(L, tw, "frozen twist torque while carried, one rank:"), 1e-6, "frozen twist torque, one rank")
+    check(figure(L, tw, "frozen twist torque while carried, one rank, atom order swapped"), 1e-6, "frozen twist torque, atom order swapped")
+    check(figure(L, tw, "pre-loaded twist torque after a rigid 90° turn about the tangent z"), 1e-2, "twist torque carried by a turn about z")
+    for start in ("pre-loaded twist torque after a rigid 90° turn about the tangent y", "diagnostic: the turn about the tangent y",
+                  "frozen twist torque while carried, mpirun -np 2"):
+        r = figure(L, tw, start)
+        print(f"info lammps {tw}: {start}: {r['value']} ({r['verdict']}; a finding, not asserted)")
+print(f"{16 - fails if fails <= 16 else 0} passed, {fails} failed")
 sys.exit(1 if fails else 0)
 PY

@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
     cfg.model.rolling = law;
     // validated by name and range when the model is built
     cfg.model.rolling_params = from_engine->count() > 0
-                                   ? rollbench::RollingLaws::params_for_engine(law, {engine_mu_r, engine_k_r, k_n})
+                                   ? rollbench::RollingLaws::params_for_engine(law, rollbench::EngineRolling{engine_mu_r, engine_k_r, k_n})
                                    : rolling_params;
     const asmb::CaseResult r = asmb::run_case(sample, cfg);
     nlohmann::json out;

@@ -51,6 +51,12 @@ Table make_table(const std::vector<VerdictRecord>& rec, const std::vector<Verdic
   for (const auto& row : t.rows)
     for (const auto& o : own)
       if (o.engine.empty() && o.law == t.counterpart[row]) {
+        if (o.kind == "twisting") {  // the twist loop about n: the battery's own hysteresis (sphere–sphere has none)
+          if (o.protocol == "hysteresis_ss") continue;
+          auto& c = t.own_cell[{row, o.protocol}];
+          c = worse(c, o.verdict);
+          continue;
+        }
         // the engine's hysteresis is a pair in gears: the battery's sphere–sphere loop
         auto& c = t.own_cell[{row, o.protocol == "hysteresis_ss" ? "hysteresis" : o.protocol}];
         if (o.protocol == "hysteresis") continue;
@@ -108,7 +114,7 @@ std::vector<std::string> write_engine_outputs(const std::vector<VerdictRecord>& 
   write_file_atomic(out_dir + "/verdicts_engines.csv", c.str());
   written.push_back(out_dir + "/verdicts_engines.csv");
   std::ostringstream md;
-  md << "# rollbench verify --engine: the battery against the engines' rolling laws\n\n"
+  md << "# rollbench verify --engine: the battery against the engines' rolling and twisting laws\n\n"
         "Rows: engine laws; columns: protocols. A cell is `engine / rollbench`: the engine law's worst verdict, then\n"
         "that of rollbench's own counterpart law (the law whose trait `engine_counterparts` names the engine law),\n"
         "from the battery's run of the same protocol (`-`: not run; for `hysteresis`, the battery's sphere–sphere\n"

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -50,6 +51,10 @@ EngineParams engine_params(const EngineLaw& l, bool damped, double restitution) 
   const LawSetup* s = find_setup(l.counterpart, LawKind::rolling);
   if (!s) throw std::runtime_error("no battery set-up for counterpart law '" + l.counterpart + "'");
   auto get = [&](const char* k) {
+    if (!l.params.empty()) {  // the user's parameters (--params), dashpots as the user set them
+      auto it = l.params.find(k);
+      return it == l.params.end() ? NAN : it->second;
+    }
     if (damped) {
       auto it = s->damped.find(k);
       if (it != s->damped.end()) return it->second;
@@ -743,7 +748,9 @@ const std::vector<std::string>& engine_protocol_names() {
 std::vector<EngineLaw> engine_laws(const std::string& engine) {
   std::vector<EngineLaw> out;
   for (const auto& c : RollingLaws::engine_counterparts())
-    if (engine.empty() || c.engine == engine) out.push_back({c.engine, c.keyword, c.law});
+    if (engine.empty() || c.engine == engine) out.push_back({c.engine, c.keyword, c.law, "rolling", {}});
+  for (const auto& c : TwistingLaws::engine_counterparts())
+    if (engine.empty() || c.engine == engine) out.push_back({c.engine, c.keyword, c.law, "twisting", {}});
   return out;
 }
 
@@ -788,6 +795,25 @@ std::vector<VerdictRecord> run_engine_battery(const EngineOptions& o) {
     }
     if (!known) throw std::invalid_argument("--law '" + name + "' is not a " + o.engine + " law; allowed with --engine " + o.engine + ": " + all);
   }
+  // a user's case: the user's contact for every deck, the engine laws whose counterpart is the user's law
+  std::optional<ReferenceScope> scope;
+  if (o.user) {
+    if (!o.laws.empty())
+      throw std::invalid_argument("a user parameter file names its own law ('" + o.user->law + "'); do not give --law as well");
+    const LawCase lc = build_user_case(*o.user);
+    laws.clear();
+    std::string have;
+    for (EngineLaw l : engine_laws(o.engine)) {
+      have += (have.empty() ? "" : ", ") + l.counterpart + " (" + l.kind + ", " + o.engine + " " + l.keyword + ")";
+      if (l.counterpart != o.user->law || l.kind != o.user->kind) continue;
+      l.params = lc.params();
+      laws.push_back(l);
+    }
+    if (laws.empty())
+      throw std::invalid_argument(o.user->source + ": " + o.user->kind + " law '" + o.user->law + "' has no counterpart in " +
+                                  o.engine + " (its trait engine_counterparts names none); laws that have one: " + have);
+    scope.emplace(user_contact(*o.user, lc).ref);
+  }
   const CurveWriter cw(o.curve_dir);
   std::vector<VerdictRecord> out;
   for (const EngineLaw& l : laws) {
@@ -798,6 +824,10 @@ std::vector<VerdictRecord> run_engine_battery(const EngineOptions& o) {
       if (proto == "chatter") continue;  // measured on ball_stop's runs
       if (!wanted(proto.c_str()) && !(proto == "ball_stop" && wanted("chatter"))) continue;
       try {
+        if (l.kind == "twisting") {
+          engines::run_twisting_protocol(l, proto, o.work_dir, cw, out);  // the protocols about n only
+          continue;
+        }
         if (proto == "ball_stop") ball_stop(l, o.work_dir, cw, out);
         else if (proto == "ball_slide_roll") ball_slide_roll(l, o.work_dir, cw, out);
         else if (proto == "incline_hold") incline_hold(l, o.work_dir, out);
@@ -810,7 +840,7 @@ std::vector<VerdictRecord> run_engine_battery(const EngineOptions& o) {
       } catch (const std::exception& e) {
         const EngineParams none;
         Rec rec{&l, &none, proto, &out};
-        rec.add("engine run failed", NAN, NAN, NAN, "", "fail", e.what(), true);
+        rec.add("engine run failed", NAN, NAN, NAN, "", "fail", e.what(), true).kind = l.kind;
       }
     }
   }

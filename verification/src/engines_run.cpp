@@ -50,6 +50,7 @@ std::string deck_text(const EngineLaw& law, const EngineParams& p, const Deck& d
   if (!lmp) o << "atom_modify map array\n";
   o << (lmp ? "comm_modify vel yes\n" : "communicate single vel yes\n");
   if (d.mpi_ranks > 1) o << "processors " << d.mpi_ranks << " 1 1\n";
+  if (d.no_sort && lmp) o << "atom_modify sort 0 0\n";
   o << "read_data data.txt\nneighbor 0.002 nsq\nneigh_modify delay 0 every 1 check yes\n";
   o << contact_setup(law, p, d.wall);
   if (d.gravity != 0)
@@ -84,8 +85,13 @@ std::string contact_setup(const EngineLaw& law, const EngineParams& p, bool wall
     std::string args = normal + " tangential linear_history " + num(p.k_t) + " 0 " + num(p.mu);
     if (law.keyword == "rolling sds")
       args += " rolling sds " + num(p.k_roll) + " " + num(p.gamma_roll) + " " + num(p.mu_r);
+    else if (law.keyword == "twisting sds")
+      args += " twisting sds " + num(p.k_tw) + " " + num(p.gamma_tw) + " " + num(p.mu_tw);
+    else if (law.keyword == "twisting marshall")
+      args += " twisting marshall";
     else
-      throw std::invalid_argument("lammps law '" + law.keyword + "' has no deck writer; allowed: rolling sds");
+      throw std::invalid_argument("lammps law '" + law.keyword +
+                                  "' has no deck writer; allowed: rolling sds, twisting sds, twisting marshall");
     args += " damping mass_velocity";
     o << "pair_style granular\npair_coeff * * " << args << "\n";
     if (wall) o << "fix wall all wall/gran granular " << args << " zplane 0 NULL\n";

@@ -12,6 +12,9 @@
 
 #include "rollbench/verification/engines.hpp"
 
+namespace rollbench::verification {
+class CurveWriter;
+}
 namespace rollbench::verification::engines {
 
 // One atom of a data file (atom_style sphere): id, position, velocity, spin.
@@ -32,6 +35,7 @@ struct EngineParams {
   double gamma_roll = 0;        // LAMMPS sds: rolling dashpot kg/s
   double eta_r = 0;             // LIGGGHTS epsd/epsd3: coefficientRollingViscousDamping −
   double c = 2.25;              // LIGGGHTS epsd3: coefficientRollingStiffness −
+  double k_tw = 0, gamma_tw = 0, mu_tw = 0;  // LAMMPS twisting sds: N·m/rad, N·m·s/rad, m
   std::string mapping;          // the counterpart's parameters → the engine's keywords
   std::string lammps_normal;    // LAMMPS: a normal model replacing "hooke k_n gamma_n" (e.g. hertz/material)
 };
@@ -50,6 +54,7 @@ struct Deck {
   double dt = 0;
   std::string body;              // commands after the set-up (fix move, run …), written by the protocol
   int mpi_ranks = 1;             // >1: mpirun -np N and `processors N 1 1`
+  bool no_sort = false;          // LAMMPS: `atom_modify sort 0 0` (atoms keep their local order: a pair's i, j never swap)
 };
 
 // One dump frame: step and, per atom id (1-based, sorted), the columns of dump_columns().
@@ -67,5 +72,10 @@ std::string contact_setup(const EngineLaw& law, const EngineParams& p, bool wall
 // exit status and the engine's ERROR line.
 std::vector<Frame> run_deck(const EngineLaw& law, const EngineParams& p, const Deck& deck, const std::string& work_dir,
                             int dump_every = 1);
+
+// The twisting laws' protocols (engines_twisting.cpp: hysteresis, objectivity, swap); false for a
+// protocol that does not apply to a twisting law.
+bool run_twisting_protocol(const EngineLaw& law, const std::string& protocol, const std::string& work,
+                           const CurveWriter& cw, std::vector<VerdictRecord>& out);
 
 }  // namespace rollbench::verification::engines

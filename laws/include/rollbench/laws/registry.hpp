@@ -79,12 +79,17 @@ template <class Variant>
 inline constexpr bool all_torque_traits = false;
 template <class... L>
 inline constexpr bool all_torque_traits<std::variant<L...>> = (TorqueLawTraits<L> && ...);
+template <class Variant>
+inline constexpr bool all_twisting_traits = false;
+template <class... L>
+inline constexpr bool all_twisting_traits<std::variant<L...>> = (TwistingLawTraits<L> && ...);
 static_assert(all_normal_traits<NormalLaw>, "a normal law lacks the trait of traits.hpp (with_stiffness)");
 static_assert(all_rolling_traits<RollingLaw>,
               "a rolling law lacks a trait of traits.hpp (label, expected, with_strength, angular_stiffness, loop_form, "
               "engine_counterparts and, if it has any, for_engine)");
-static_assert(all_torque_traits<TwistingLaw>,
-              "a twisting law lacks a trait of traits.hpp (label, expected, with_strength, angular_stiffness)");
+static_assert(all_twisting_traits<TwistingLaw>,
+              "a twisting law lacks a trait of traits.hpp (label, expected, with_strength, angular_stiffness, "
+              "engine_counterparts and, if it has any, for_engine)");
 
 // A list of law types (no values), for the solver's path sets below.
 template <class... L>
@@ -263,7 +268,7 @@ struct Catalogue<std::variant<Laws...>> {
     std::string law, engine, keyword;
   };
   static std::vector<Counterpart> engine_counterparts()
-    requires(RollingLawTraits<Laws> && ...)
+    requires((RollingLawTraits<Laws> && ...) || (TwistingLawTraits<Laws> && ...))
   {
     std::vector<Counterpart> out;
     const auto add = [&out](std::string_view law, const auto& list) {
@@ -273,10 +278,11 @@ struct Catalogue<std::variant<Laws...>> {
     return out;
   }
   // The parameters of the law `name` that reproduce the engine law it stands for, for the
-  // engine's inputs e (its trait for_engine). A law with no engine counterpart, or an unknown
-  // law: ParameterError.
-  static std::map<std::string, double> params_for_engine(std::string_view name, const EngineRolling& e)
-    requires(RollingLawTraits<Laws> && ...)
+  // engine's inputs e (its trait for_engine: EngineRolling for a rolling law, EngineTwisting for a
+  // twisting one). A law with no engine counterpart, or an unknown law: ParameterError.
+  template <class EngineInput>
+  static std::map<std::string, double> params_for_engine(std::string_view name, const EngineInput& e)
+    requires((RollingLawTraits<Laws> && ...) || (TwistingLawTraits<Laws> && ...))
   {
     std::map<std::string, double> out;
     bool found = false, mapped = false;
@@ -299,7 +305,7 @@ struct Catalogue<std::variant<Laws...>> {
     return out;
   }
   static std::string counterpart_names()
-    requires(RollingLawTraits<Laws> && ...)
+    requires((RollingLawTraits<Laws> && ...) || (TwistingLawTraits<Laws> && ...))
   {
     std::string s;
     for (const auto& c : engine_counterparts()) s += (s.empty() ? "" : ", ") + c.law + " (" + c.engine + " " + c.keyword + ")";

@@ -15,6 +15,7 @@
 // and the engine laws it computes (an empty list for most; `for_engine` when not empty):
 //   static constexpr std::array<EngineCounterpart, N> engine_counterparts;
 //   static Params for_engine(const EngineRolling&);
+// and every twisting law (`TwistingLawTraits`) the same two, for_engine taking EngineTwisting;
 // so that adding a law is its header and one registry entry: nothing outside them names it.
 // Every normal law (`NormalLawTraits`) sets itself up for a reference contact:
 //   static Params with_stiffness(const NormalTarget&);      // parameters for a given stiffness
@@ -174,6 +175,17 @@ struct EngineRolling {
   double eta_r = 0;  // the engine's rolling viscous damping ratio (LIGGGHTS coefficientRollingViscousDamping), −
   double c = 2.25;   // the engine's stiffness prefactor k_r = c k_n μ_r² R*² (LIGGGHTS property rollingStiffness), −
 };
+// An established engine's twisting law in the common terms of its input (LAMMPS pair granular
+// `twisting sds k_tw γ_tw μ_tw`: M = −k_tw θ_tw − γ_tw ω_rel·n, |M| ≤ μ_tw |F_n|; `twisting
+// marshall`: the same built from the tangential model's k_t, γ_t, μ_t and the contact radius).
+struct EngineTwisting {
+  double k_tw = 0;      // angular twisting stiffness, N·m/rad
+  double gamma_tw = 0;  // angular twisting dashpot, N·m·s/rad
+  double mu_tw = 0;     // torque limit μ_tw |F_n|, m
+  double R_star = 0;    // the contact's reduced radius R_i R_j/(R_i + R_j), m
+  double k_t = 0, gamma_t = 0, mu_t = 0;  // the tangential model's stiffness N/m, dashpot kg/s, friction −
+  std::string_view keyword = {};  // which of the law's engine_counterparts (empty: the first)
+};
 // An engine law that a rollbench law computes (the same torque for the same motion, up to what
 // the law's header says differs): the race compares the engine with this law, set up by the
 // law's `for_engine`.
@@ -221,6 +233,14 @@ concept RollingLawTraits = TorqueLawTraits<Law> && requires(const Law& law, cons
   { law.loop_form(p, m) } -> std::same_as<LoopForm>;
   requires std::same_as<typename std::remove_cvref_t<decltype(Law::engine_counterparts)>::value_type, EngineCounterpart>;
   requires Law::engine_counterparts.size() == 0 || requires(const EngineRolling& e) {
+    { Law::for_engine(e) } -> std::same_as<typename Law::Params>;
+  };
+};
+
+template <class Law>
+concept TwistingLawTraits = TorqueLawTraits<Law> && requires {
+  requires std::same_as<typename std::remove_cvref_t<decltype(Law::engine_counterparts)>::value_type, EngineCounterpart>;
+  requires Law::engine_counterparts.size() == 0 || requires(const EngineTwisting& e) {
     { Law::for_engine(e) } -> std::same_as<typename Law::Params>;
   };
 };

@@ -13,6 +13,8 @@
 // Units: SI (m, kg, s, N, rad); each figure's unit is in its record.
 #pragma once
 
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,9 +27,12 @@ struct EngineLaw {
   std::string engine;       // "lammps" | "liggghts"
   std::string keyword;      // e.g. "rolling sds", "rolling_friction epsd2"
   std::string counterpart;  // rollbench registry name
+  std::string kind = "rolling";  // "rolling" | "twisting": the counterpart's kind
+  std::map<std::string, double> params;  // non-empty: the user's parameters of the counterpart (--params); else the battery's set
 };
 
-// Every engine law of `engine` (empty: both engines), from the registry's engine_counterparts.
+// Every engine law of `engine` (empty: both engines), from the registry's engine_counterparts
+// (rolling laws, then twisting laws).
 std::vector<EngineLaw> engine_laws(const std::string& engine);
 
 // The protocols the engine battery runs, in order.
@@ -39,13 +44,18 @@ struct EngineOptions {
   std::vector<std::string> laws;       // empty: every engine law; else keywords ("rolling sds") or their last word ("sds", "epsd2")
   std::string work_dir;                // where each deck runs (a fresh sub-folder per run)
   std::string curve_dir;               // curve CSVs (empty: none)
+  // set (`verify --engine E --params FILE`): the user's contact (radius, density, k_n, k_t, μ,
+  // restitution, gravity, v0, Δt) for every deck, and only the engine laws whose counterpart is
+  // the user's law, with the user's parameters mapped onto the engine's keywords; laws must be empty
+  std::optional<UserCase> user;
 };
 
 // The binary of an engine ("lmp", "liggghts") when it is on PATH, else "".
 std::string engine_binary(const std::string& engine);
 
 // Runs the engine battery. Throws std::invalid_argument for an unknown engine or protocol (the
-// message lists the valid ones) and std::runtime_error when the binary is missing. An engine run
+// message lists the valid ones), for a user law without a counterpart in the engine (the message
+// names the laws that have one) and std::runtime_error when the binary is missing. An engine run
 // that fails (non-zero exit, no output) becomes a `fail` record naming the deck and the engine's
 // ERROR line; the rest still runs.
 std::vector<VerdictRecord> run_engine_battery(const EngineOptions& options);

@@ -30,6 +30,7 @@ struct ConstantTwistTorque {
   static constexpr std::string_view label = "";
   static constexpr Expectation expected{Objectivity::always, false, Response::constant_torque, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::total;
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
   static Params with_strength(const StrengthTarget& t) { return {t.mu_r}; }  // lever R*
   double angular_stiffness(const ReferenceContact&) const { return 0.0; }  // no spring
   Params p;

@@ -12,6 +12,11 @@
 // Expected verdicts: objective; rate independent with the dashpot off; static state;
 // parallelogram loop.
 // Energy: as the slider of law.hpp: stored ½ k_o ξ_o², dissipated γ_o v_o² + slip.
+// Engine counterpart: LAMMPS pair granular `twisting sds k_tw γ_tw μ_tw` (LAMMPS 2022-01
+// src/GRANULAR/pair_granular.cpp, read: θ_tw += (ω_i − ω_j)·n Δt, M = −k_tw θ_tw − γ_tw ω_rel·n,
+// |M| ≤ μ_tw |F_n| with the slider reset to the limit, q_i = M n) is this law in angles:
+// k_tw = k_o R*², γ_tw = γ_o R*², μ_tw = μ_o R* (one coefficient: μ_o_s = μ_o_d). LAMMPS's
+// limit takes |F_n| total (this law: its normal law's f_limit).
 #pragma once
 
 #include "rollbench/laws/law.hpp"
@@ -49,6 +54,15 @@ struct LudingTorsion {
   static constexpr std::string_view label = "";
   static constexpr Expectation expected{Objectivity::always, true, Response::elastic_plastic, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::limit;
+  static constexpr std::array engine_counterparts{EngineCounterpart{"lammps", "twisting sds"}};
+  // k_o = k_tw/R*², γ_o = γ_tw/R*², μ_o = μ_tw/R*
+  static Params for_engine(const EngineTwisting& e) {
+    if (!(e.R_star > 0))
+      throw ParameterError("law 'luding_torsion': engine input 'R_star' = " + format_number(e.R_star) +
+                           " is not allowed; allowed range (0, inf) m");
+    const double r2 = e.R_star * e.R_star;
+    return {e.k_tw / r2, e.gamma_tw / r2, e.mu_tw / e.R_star, e.mu_tw / e.R_star};
+  }
   // limit μ_o R* F_lim = t.M_m(), angular stiffness k_o R*² = t.k_r R*²; dashpot off
   static Params with_strength(const StrengthTarget& t) {
     Params q;

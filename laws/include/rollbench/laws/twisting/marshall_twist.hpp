@@ -17,6 +17,11 @@
 // parallelogram loop. k_tw ∝ δ: under normal-load cycling the stored energy changes at fixed
 // θ_tw (the ledger does not close, as for every overlap-dependent stiffness).
 // Energy: stored ½ k_tw θ_tw²; dissipated γ_tw (ω_rel·n)² plus slip.
+// Engine counterpart: LAMMPS pair granular `twisting marshall` (no coefficients of its own: it
+// takes k_t, the tangential damping and μ_t of the tangential model `linear_history k_t x_γ μ_t`
+// and the contact radius a = sqrt(R* δ) of a non-JKR normal model; LAMMPS 2022-01
+// src/GRANULAR/pair_granular.cpp, read). Mapping: k_t = k_t, gamma_t = the tangential damping in
+// kg/s, mu_t = μ_t. LAMMPS's limit takes |F_n| total.
 #pragma once
 
 #include <algorithm>
@@ -54,6 +59,8 @@ struct MarshallTwist {
   static constexpr std::string_view label = "";
   static constexpr Expectation expected{Objectivity::always, true, Response::elastic_plastic, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::limit;
+  static constexpr std::array engine_counterparts{EngineCounterpart{"lammps", "twisting marshall"}};
+  static Params for_engine(const EngineTwisting& e) { return {e.k_t, e.gamma_t, e.mu_t, 0.0}; }
   // the source builds the twist from the sliding law (k_tw = ½ k_t a², μ_tw = ⅔ μ_t a): it takes
   // the contact's tangential stiffness and friction, not a rolling strength; dashpot off
   static Params with_strength(const StrengthTarget& t) {

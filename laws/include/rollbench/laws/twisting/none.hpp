@@ -14,6 +14,7 @@ struct NoTwisting {
   static constexpr std::string_view label = "";
   static constexpr Expectation expected{Objectivity::always, false, Response::free, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::none;
+  static constexpr std::array<EngineCounterpart, 0> engine_counterparts{};  // computes no engine's law
   static Params with_strength(const StrengthTarget&) { return {}; }
   double angular_stiffness(const ReferenceContact&) const { return 0.0; }
   Params p;
