@@ -138,9 +138,10 @@ void print_json() {
                        {"passive", t->expected.passive == Passivity::always ? "always" : "not_for_unequal_pairs"}};
       j["limit_force"] = to_string(t->limit_force);
     }
-    if (info.kind == LawKind::rolling) {
+    if (info.kind == LawKind::rolling || info.kind == LawKind::twisting) {
       j["engine_counterparts"] = nlohmann::ordered_json::array();
-      for (const auto& c : RollingLaws::engine_counterparts())
+      const auto list = info.kind == LawKind::rolling ? RollingLaws::engine_counterparts() : TwistingLaws::engine_counterparts();
+      for (const auto& c : list)
         if (c.law == info.name) j["engine_counterparts"].push_back({{"engine", c.engine}, {"keyword", c.keyword}});
     }
     j["params"] = nlohmann::ordered_json::array();

@@ -751,10 +751,37 @@ TYPED_TEST(TorqueLaw, TraitsMatchTheLawsOwnEvaluation) {
 // relative) and its angular stiffness k_r R*² in stick (1e-9 relative, the first step of a spring).
 TYPED_TEST(TorqueLaw, EngineCounterpartHasTheEnginesLimitAndStiffness) {
   using L = TypeParam;
-  if constexpr (!requires { L::engine_counterparts; }) {
-    GTEST_SKIP() << "twisting laws state no engine counterpart";
-  } else if constexpr (L::engine_counterparts.size() == 0) {
+  if constexpr (L::engine_counterparts.size() == 0) {
     GTEST_SKIP() << L::info.name << " computes no engine's law";
+  } else if constexpr (L::info.kind == LawKind::twisting) {
+    // a twisting law: for_engine(EngineTwisting) at this contact's R*; LAMMPS twisting sds limits
+    // the torque to μ_tw F_n with stiffness k_tw, twisting marshall to ⅔ μ_t a F_n with ½ k_t a²,
+    // a = sqrt(R* δ) (the headers' mapping); asserted from one stick step of a twist
+    const double R = 1e-3, delta = 1e-6, k_n = 1e4, dt = 1e-6, w = 1e-3;
+    const double m = 2500 * 4.0 / 3.0 * std::numbers::pi * R * R * R;
+    Pair p;
+    p.i = Body{{0, 0, 0}, {}, {}, R, m, 0.4 * m * R * R};
+    p.j = Body{{-(2 * R - delta), 0, 0}, {}, {}, R, m, 0.4 * m * R * R};
+    const LinearSpringDashpot normal{{k_n, 1.0}};
+    LinearSpringDashpot::State ns{};
+    const ContactKinematics k0 = p.kinematics(dt);
+    EngineTwisting e;
+    e.R_star = k0.R_star;
+    e.k_tw = 2e-6, e.mu_tw = 1e-4, e.k_t = 250.0, e.mu_t = 0.5;
+    e.keyword = L::engine_counterparts[0].keyword;
+    const L law(L::for_engine(e));
+    p.i.w = loading_spin<L>(k0.n, w);
+    const ContactKinematics k = p.kinematics(dt);
+    const NormalOutput fn = normal.evaluate(k, ns);
+    typename L::State s{};
+    const TorqueOutput out = law.evaluate(k, fn, s);
+    const bool sds = e.keyword == "twisting sds";
+    const double a = std::sqrt(k.R_star * k.delta);
+    const double M_m = sds ? e.mu_tw * fn.f_limit : 2.0 / 3.0 * e.mu_t * a * fn.f_limit;
+    const double k_ang = sds ? e.k_tw : 0.5 * e.k_t * a * a;
+    EXPECT_NEAR(out.max_torque, M_m, 1e-12 * M_m) << L::info.name;
+    ASSERT_LT(norm(out.torque_i), 0.5 * out.max_torque) << L::info.name << ": not in stick";
+    EXPECT_NEAR(norm(out.torque_i), k_ang * w * dt, 1e-9 * k_ang * w * dt) << L::info.name;
   } else {
     const double R = 1e-3, delta = 1e-6, k_n = 1e4, dt = 1e-6, w = 1e-3;
     const double m = 2500 * 4.0 / 3.0 * std::numbers::pi * R * R * R;
