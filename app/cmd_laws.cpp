@@ -140,9 +140,12 @@ void print_json() {
     }
     if (info.kind == LawKind::rolling || info.kind == LawKind::twisting) {
       j["engine_counterparts"] = nlohmann::ordered_json::array();
-      const auto list = info.kind == LawKind::rolling ? RollingLaws::engine_counterparts() : TwistingLaws::engine_counterparts();
-      for (const auto& c : list)
-        if (c.law == info.name) j["engine_counterparts"].push_back({{"engine", c.engine}, {"keyword", c.keyword}});
+      const auto add = [&](const auto& list) {
+        for (const auto& c : list)
+          if (c.law == info.name) j["engine_counterparts"].push_back({{"engine", c.engine}, {"keyword", c.keyword}});
+      };
+      if (info.kind == LawKind::rolling) add(RollingLaws::engine_counterparts());
+      else add(TwistingLaws::engine_counterparts());
     }
     j["params"] = nlohmann::ordered_json::array();
     for (const auto& p : params)
