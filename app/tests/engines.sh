@@ -10,7 +10,9 @@
 #   of 4 M_m (θ_a − θ_y) of their counterparts luding_torsion, marshall_twist; one rank and swapped
 #   atom order: the frozen twist torques stay within 1e-6; the rigid turn about the tangent z
 #   carries the stored twist torque (1e-2). The turn about the tangent y and mpirun -np 2 are
-#   findings (printed, not asserted).
+#   findings (printed, not asserted);
+#   LIGGGHTS cdt, model hertz: the ball's static overlap on the wall and on a sphere of 1e5 R agree
+#   within 1 % (both the pair's E*; LAMMPS hertz/material's is printed, not asserted).
 # Exits 77 (ctest SKIP) naming the missing binary when lmp, liggghts or mpirun is not on PATH.
 set -u
 rb="$1"; work="$2"
@@ -23,7 +25,7 @@ done
 rm -rf "$work"; mkdir -p "$work"
 "$rb" verify --engine lammps --law sds marshall --protocol ball_stop hysteresis swap objectivity --out "$work/lammps" > "$work/lammps.log" 2>&1 \
   || { echo "FAIL: rollbench verify --engine lammps exited non-zero"; cat "$work/lammps.log"; exit 1; }
-"$rb" verify --engine liggghts --law epsd2 cdt --protocol ball_stop hysteresis --out "$work/liggghts" > "$work/liggghts.log" 2>&1 \
+"$rb" verify --engine liggghts --law epsd2 cdt --protocol ball_stop hysteresis wall_vs_sphere --out "$work/liggghts" > "$work/liggghts.log" 2>&1 \
   || { echo "FAIL: rollbench verify --engine liggghts exited non-zero"; cat "$work/liggghts.log"; exit 1; }
 python3 - "$work" <<'PY'
 import csv, math, sys
@@ -62,6 +64,8 @@ for tw in ("twisting sds", "twisting marshall"):
                   "frozen twist torque while carried, mpirun -np 2"):
         r = figure(L, tw, start)
         print(f"info lammps {tw}: {start}: {r['value']} ({r['verdict']}; a finding, not asserted)")
-print(f"{16 - fails if fails <= 16 else 0} passed, {fails} failed")
+hz = figure(G, "rolling_friction cdt", "wall / huge sphere static overlap, LIGGGHTS model hertz")
+check(hz, 1e-2, "wall / huge sphere static overlap, model hertz")
+print(f"{17 - fails if fails <= 17 else 0} passed, {fails} failed")
 sys.exit(1 if fails else 0)
 PY

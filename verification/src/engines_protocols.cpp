@@ -555,19 +555,24 @@ void wall_vs_sphere(const EngineLaw& l, const std::string& work, std::vector<Ver
               " m/s² (closed form (5/7) μ_r g = " + fmt(a_ref, 5) + "); static overlap wall " + fmt(w.overlap, 5) +
               " m, sphere " + fmt(s.overlap, 5) + " m (ratio − 1 = " + fmt(w.overlap / s.overlap - 1, 3) + "); tol 1 %",
           true);
-  if (l.engine != "lammps") return;
   EngineParams ph = p;
   const double E = 1e7, nu = 0.3;
-  ph.lammps_normal = "hertz/material " + fmt(E, 12) + " " + fmt(p.gamma_n, 12) + " " + fmt(nu, 12);
+  if (l.engine == "lammps") {
+    ph.lammps_normal = "hertz/material " + fmt(E, 12) + " " + fmt(p.gamma_n, 12) + " " + fmt(nu, 12);
+  } else {  // LIGGGHTS `model hertz`: E* of the two materials (the wall's is its type's, here type 1), restitution e
+    ph.hertz_E = E, ph.hertz_nu = nu, ph.hertz_e = ref().e;
+  }
+  const std::string hname = l.engine == "lammps" ? "hertz/material" : "LIGGGHTS model hertz";
   const WallRun wh = wall_or_sphere(l, ph, work, false, "hertz"), sh = wall_or_sphere(l, ph, work, true, "hertz");
   // Hertz: F = (4/3) E* sqrt(R_eff) δ^{3/2} ⇒ δ = (3 F/(4 E* sqrt R_eff))^{2/3}; pair of equal materials E* = E/(2(1 − ν²))
   const double Fg = r.mass() * r.g, Es = E / (2 * (1 - nu * nu));
   const double d_pair = std::pow(3 * Fg / (4 * Es * std::sqrt(r.R)), 2.0 / 3.0);
   const double ratio = wh.overlap / sh.overlap;
-  rec.add("wall / huge sphere static overlap, hertz/material (defect check, LAMMPS issue 4141)", ratio, 1.0,
+  rec.add("wall / huge sphere static overlap, " + hname + " (defect check, LAMMPS issue 4141)", ratio, 1.0,
           std::abs(ratio - 1), "-", pass_fail(std::abs(ratio - 1) <= 1e-2),
           "overlap wall " + fmt(wh.overlap, 5) + " m, sphere " + fmt(sh.overlap, 5) + " m; Hertz closed form for the pair's E* = E/(2(1−ν²)): " +
-              fmt(d_pair, 5) + " m (a wall with E* = E/(1−ν²) gives the ratio 2^{-2/3} = 0.63); E = 1e7 Pa, ν = 0.3; tol 1 %");
+              fmt(d_pair, 5) + " m (a wall with E* = E/(1−ν²) gives the ratio 2^{-2/3} = 0.63); E = 1e7 Pa, ν = 0.3; tol 1 %; "
+              "the wall's overlap / closed form = " + fmt(wh.overlap / d_pair, 5) + ", the sphere's " + fmt(sh.overlap / d_pair, 5));
 }
 
 // ---- normal-load cycling with a loaded rolling spring (docs/battery.md §A5) --------------------

@@ -100,17 +100,23 @@ std::string contact_setup(const EngineLaw& law, const EngineParams& p, bool wall
   const std::string m = keyword_model(law.keyword);
   if (m != "cdt" && m != "epsd" && m != "epsd2" && m != "epsd3")
     throw std::invalid_argument("liggghts law '" + law.keyword + "' has no deck writer; allowed: rolling_friction cdt, epsd, epsd2, epsd3");
-  o << "fix m1 all property/global kn peratomtypepair 1 " << num(p.k_n) << "\n"
-    << "fix m2 all property/global kt peratomtypepair 1 " << num(p.k_t) << "\n"
-    << "fix m3 all property/global gamman peratomtypepair 1 " << num(p.gamma_n) << "\n"
-    << "fix m4 all property/global gammat peratomtypepair 1 0\n"
-    << "fix m5 all property/global coefficientFriction peratomtypepair 1 " << num(p.mu) << "\n"
+  const bool hertz = p.hertz_E > 0;
+  if (hertz)
+    o << "fix m1 all property/global youngsModulus peratomtype " << num(p.hertz_E) << "\n"
+      << "fix m2 all property/global poissonsRatio peratomtype " << num(p.hertz_nu) << "\n"
+      << "fix m3 all property/global coefficientRestitution peratomtypepair 1 " << num(p.hertz_e) << "\n";
+  else
+    o << "fix m1 all property/global kn peratomtypepair 1 " << num(p.k_n) << "\n"
+      << "fix m2 all property/global kt peratomtypepair 1 " << num(p.k_t) << "\n"
+      << "fix m3 all property/global gamman peratomtypepair 1 " << num(p.gamma_n) << "\n"
+      << "fix m4 all property/global gammat peratomtypepair 1 0\n";
+  o << "fix m5 all property/global coefficientFriction peratomtypepair 1 " << num(p.mu) << "\n"
     << "fix m6 all property/global coefficientRollingFriction peratomtypepair 1 " << num(p.mu_r) << "\n";
   if (m == "epsd" || m == "epsd3")
     o << "fix m7 all property/global coefficientRollingViscousDamping peratomtypepair 1 " << num(p.eta_r) << "\n";
   if (m == "epsd3") o << "fix m8 all property/global rollingStiffness scalar " << num(p.c) << "\n";
-  const std::string model = "model hooke/stiffness tangential history rolling_friction " + m;
-  o << "pair_style gran " << model << " tangential_damping off\npair_coeff * *\n";
+  const std::string model = std::string(hertz ? "model hertz" : "model hooke/stiffness") + " tangential history rolling_friction " + m;
+  o << "pair_style gran " << model << (hertz ? "" : " tangential_damping off") << "\npair_coeff * *\n";
   if (wall) o << "fix wall all wall/gran " << model << " primitive type 1 zplane 0.0\n";
   return o.str();
 }

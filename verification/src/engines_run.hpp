@@ -38,6 +38,8 @@ struct EngineParams {
   double k_tw = 0, gamma_tw = 0, mu_tw = 0;  // LAMMPS twisting sds: N·m/rad, N·m·s/rad, m
   std::string mapping;          // the counterpart's parameters → the engine's keywords
   std::string lammps_normal;    // LAMMPS: a normal model replacing "hooke k_n gamma_n" (e.g. hertz/material)
+  double hertz_E = 0, hertz_nu = 0, hertz_e = 1;  // LIGGGHTS: hertz_E > 0 selects `model hertz` with youngsModulus,
+                                                 // poissonsRatio, coefficientRestitution (Pa, −, −) instead of hooke/stiffness
 };
 
 // The deck's body after the header and the data file: what the protocol does.
