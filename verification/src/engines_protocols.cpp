@@ -98,9 +98,9 @@ EngineParams engine_params(const EngineLaw& l, bool damped, double restitution) 
   for (const auto& [k, v] : back) {
     const double own = get(k.c_str());
     if (std::isfinite(own) && std::abs(own - v) > 1e-9 * std::max(1.0, std::abs(own)) && k != "gamma_r")
-      diff += " " + k + "=" + fmt(v) + " (battery " + fmt(own) + ")";
+      diff += " " + k + "=" + fmt(v) + " (" + std::string(l.params.empty() ? "battery " : "user ") + fmt(own) + ")";
   }
-  p.mapping += diff.empty() ? "; for_engine gives back the battery's parameters" : "; for_engine differs:" + diff;
+  p.mapping += diff.empty() ? std::string("; for_engine gives back the ") + (l.params.empty() ? "battery's" : "user's") + " parameters" : "; for_engine differs:" + diff;
   return p;
 }
 
@@ -806,12 +806,16 @@ std::vector<VerdictRecord> run_engine_battery(const EngineOptions& o) {
     if (!o.laws.empty())
       throw std::invalid_argument("a user parameter file names its own law ('" + o.user->law + "'); do not give --law as well");
     const LawCase lc = build_user_case(*o.user);
+    if (!lc.build_error.empty()) throw std::invalid_argument(o.user->source + ": " + lc.build_error);
+    // every parameter of the user's law as built (the file's, the law's defaults for the rest)
+    const auto all = [](const auto& v) { return std::visit([](const auto& law) { return params_to_map(law.p); }, v); };
+    const std::map<std::string, double> user_params = lc.kind == LawKind::twisting ? all(lc.twisting) : all(lc.rolling);
     laws.clear();
     std::string have;
     for (EngineLaw l : engine_laws(o.engine)) {
       have += (have.empty() ? "" : ", ") + l.counterpart + " (" + l.kind + ", " + o.engine + " " + l.keyword + ")";
       if (l.counterpart != o.user->law || l.kind != o.user->kind) continue;
-      l.params = lc.params();
+      l.params = user_params;
       laws.push_back(l);
     }
     if (laws.empty())

@@ -85,9 +85,9 @@ EngineParams twist_params(const EngineLaw& l) {
   for (const auto& [k, v] : back) {
     auto it = set.find(k);
     if (it != set.end() && std::abs(it->second - v) > 1e-9 * std::max(1.0, std::abs(it->second)))
-      diff += " " + k + "=" + fmt(v) + " (battery " + fmt(it->second) + ")";
+      diff += " " + k + "=" + fmt(v) + " (" + std::string(l.params.empty() ? "battery " : "user ") + fmt(it->second) + ")";
   }
-  p.mapping += diff.empty() ? "; for_engine gives back the battery's parameters" : "; for_engine differs:" + diff;
+  p.mapping += diff.empty() ? std::string("; for_engine gives back the ") + (l.params.empty() ? "battery's" : "user's") + " parameters" : "; for_engine differs:" + diff;
   return p;
 }
 
