@@ -33,8 +33,10 @@ commit_now() {  # this folder only; retry on a busy index
   done
 }
 cd "$repo"
-for preset in "$here"/presets/mu_*.json; do
-  name=$(basename "$preset" .json)
+# spread over the range first, so that a partial run already shows the trends
+for mu in 0 0.2 0.6 1 0.1 0.4 0.05; do
+  name="mu_$mu"
+  preset="$here/presets/$name.json"
   out="$here/sweeps/$name"
   cmd="rollbench sweep --preset results/seed003/presets/$name.json --out results/seed003/sweeps/$name --resume --jobs $jobs --quiet"
   start=$(date -u +%FT%TZ); t0=$(date +%s)
