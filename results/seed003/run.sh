@@ -6,7 +6,8 @@
 #                                        case), committing this folder after each finished sweep
 #   results/seed003/run.sh --no-commit   the same without git commits
 #   ROLLBENCH_JOBS=1 results/seed003/run.sh   one case at a time (default: one per core)
-#   ROLLBENCH_BIN=build/app/rollbench results/seed003/run.sh   that binary, no build first
+#   ROLLBENCH_BIN=FILE ROLLBENCH_BIN_COMMIT=SHA results/seed003/run.sh   that binary (built from
+#                                        commit SHA), no build first
 # After each sweep trend.py rewrites trend.csv and trend.md from every finished case. Every
 # (re)start and end is logged in RUN.md with the command, commit, date, machine and wall time;
 # every case's result.json names the commit of the binary that computed it (rollbench_commit).
@@ -21,7 +22,8 @@ commit_results=1
 bin="$(mktemp -d)/rollbench"  # frozen at the start: a rebuild while it runs changes nothing
 cp "${ROLLBENCH_BIN:-${ROLLBENCH_BUILD_DIR:-$repo/build}/app/rollbench}" "$bin"
 jobs="${ROLLBENCH_JOBS:-$(nproc)}"
-export ROLLBENCH_COMMIT="$(git -C "$repo" rev-parse HEAD)$(git -C "$repo" diff --quiet HEAD -- . ':!results' || echo '+uncommitted')"
+# the binary's source commit: this tree's, or the one stated with ROLLBENCH_BIN (ROLLBENCH_BIN_COMMIT)
+export ROLLBENCH_COMMIT="${ROLLBENCH_BIN_COMMIT:-$(git -C "$repo" rev-parse HEAD)$(git -C "$repo" diff --quiet HEAD -- . ':!results' || echo '+uncommitted')}"
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/Mem:/{print $2}') GiB"
 commit_now() {  # this folder only; retry on a busy index
   (( commit_results )) || return 0
