@@ -11,7 +11,7 @@ build="${ROLLBENCH_BUILD_DIR:-$here/build}"
 
 packages=(cmake g++ make pkg-config libeigen3-dev libboost-dev libgsl-dev libgtest-dev libbenchmark-dev
           libcli11-dev nlohmann-json3-dev gnuplot-nox parallel
-          lammps liggghts openmpi-bin)
+          lammps liggghts openmpi-bin python3)
 
 setup() {
   local missing=()
