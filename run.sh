@@ -10,7 +10,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${ROLLBENCH_BUILD_DIR:-$here/build}"
 
 packages=(cmake g++ make pkg-config libeigen3-dev libboost-dev libgsl-dev libgtest-dev libbenchmark-dev
-          libcli11-dev nlohmann-json3-dev gnuplot-nox parallel)
+          libcli11-dev nlohmann-json3-dev gnuplot-nox parallel
+          lammps liggghts openmpi-bin)
 
 setup() {
   local missing=()

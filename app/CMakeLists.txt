@@ -1,6 +1,7 @@
 # The thin command-line front end. Each command lives in its own cmd_*.cpp; the work is done by
 # the module libraries it links.
-add_executable(rollbench main.cpp cmd_laws.cpp cmd_verify.cpp cmd_run.cpp cmd_sweep.cpp cmd_merge.cpp cmd_report.cpp cmd_bench.cpp)
+add_executable(rollbench main.cpp cmd_laws.cpp cmd_verify.cpp cmd_run.cpp cmd_sweep.cpp cmd_merge.cpp cmd_report.cpp cmd_bench.cpp
+  cmd_export.cpp cmd_import.cpp)
 target_link_libraries(rollbench PRIVATE rollbench::laws rollbench_warnings CLI11::CLI11
   rollbench_verification rollbench_assemblies rollbench_sweep rollbench_benchreport)
 # `rollbench report` shows the committed decisive results (results/seed000/) of this source tree
@@ -27,4 +28,18 @@ if(BUILD_TESTING)
   add_test(NAME cli_kill_resume
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/kill_resume.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_work)
   set_tests_properties(cli_kill_resume PROPERTIES LABELS "robustness;cli" TIMEOUT 900)
+endif()
+
+if(BUILD_TESTING)
+  # `rollbench export` -> `mpirun -np 2 lmp` -> `rollbench import` on a 400-disk Lees–Edwards case,
+  # Z, sigma_gg and tau/P against rollbench's own run within 3 combined standard errors of the
+  # block means (app/tests/engine_export.py states the criterion); the export's and import's
+  # refusals first. Exit 77 (SKIP) without lmp or mpirun. About a minute.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME engine_export_lammps
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_export.py $<TARGET_FILE:rollbench>
+              ${CMAKE_CURRENT_BINARY_DIR}/engine_export_work ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_case.json)
+    set_tests_properties(engine_export_lammps PROPERTIES LABELS "engines;cli" TIMEOUT 600 SKIP_RETURN_CODE 77)
+  endif()
 endif()

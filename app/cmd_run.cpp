@@ -138,9 +138,9 @@ void write_units(const std::string& path) {
   write_file_atomic(path, t);
 }
 
-void run(const RunOptions& o) {
-  if (!o.out_units.empty()) write_units(o.out_units);
-  if (o.case_file.empty() && o.read_lammps.empty() && !o.out_units.empty()) return;
+// The case file read and checked (top-level keys, small sections, the case validated), before
+// any work.
+json read_case_file(const RunOptions& o, std::optional<ra::CaseConfig>& cfg) {
   json j = json::object();
   if (!o.case_file.empty()) {
     std::ifstream in(o.case_file);
@@ -159,8 +159,15 @@ void run(const RunOptions& o) {
   if (j.contains("lammps_data")) check_section(j.at("lammps_data"), "lammps_data", {"file", "dim", "boundary"});
   if (j.contains("output")) check_section(j.at("output"), "output", {"curve_csv", "result_json"});
   // the case is read (and validated) before any work
-  std::optional<ra::CaseConfig> cfg;
   if (j.contains("case")) cfg = ra::case_config_from_json(j.at("case"));
+  return j;
+}
+
+void run(const RunOptions& o) {
+  if (!o.out_units.empty()) write_units(o.out_units);
+  if (o.case_file.empty() && o.read_lammps.empty() && !o.out_units.empty()) return;
+  std::optional<ra::CaseConfig> cfg;
+  const json j = read_case_file(o, cfg);
   const ra::Sample s = obtain_sample(j, o);
   if (!o.write_lammps.empty()) {
     ra::write_lammps_data(s, o.write_lammps);
@@ -216,6 +223,19 @@ void run(const RunOptions& o) {
   if (r.status == ra::CaseStatus::failed_nonfinite) throw std::runtime_error("case failed: " + r.message);
 }
 }  // namespace
+
+CaseInput read_case(const std::string& case_file, int threads) {
+  RunOptions o;
+  o.case_file = case_file;
+  o.threads = threads;
+  CaseInput in;
+  std::optional<ra::CaseConfig> cfg;
+  in.file = read_case_file(o, cfg);
+  if (!cfg) throw ra::InputError("case file '" + case_file + "': no 'case' section; allowed {\"case\": {...}, ...}");
+  in.config = *cfg;
+  in.sample = obtain_sample(in.file, o);
+  return in;
+}
 
 void add_run_command(CLI::App& app) {
   auto opts = std::make_shared<RunOptions>();

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   rollbench::app::add_merge_command(app);
   rollbench::app::add_report_command(app);
   rollbench::app::add_bench_command(app);
+  rollbench::app::add_export_command(app);
+  rollbench::app::add_import_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

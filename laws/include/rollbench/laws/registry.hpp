@@ -13,6 +13,8 @@
 // top of a run, never per contact.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 #include <string_view>
@@ -304,6 +306,70 @@ struct Catalogue<std::variant<Laws...>> {
     std::string s;
     for (const auto& c : engine_counterparts()) s += (s.empty() ? "" : ", ") + c.law + " (" + c.engine + " " + c.keyword + ")";
     return s.empty() ? std::string("(none)") : s;
+  }
+
+  // The engine's inputs for the law `name` with `params` (its traits engine_counterparts,
+  // engine_inputs and for_engine; traits.hpp), for engine "lammps" | "liggghts": returns the
+  // engine keyword, `io` (the contact context on entry) filled. ParameterError when the law has no
+  // counterpart in that engine (naming the kind's laws that have one, those of the same response
+  // form first: the nearest equivalents), or when the engine cannot hold one of its parameters
+  // (for_engine(engine_inputs(p)) differs: each such parameter, its value and the nearest value).
+  template <class Inputs>
+  static std::string engine_inputs_for(std::string_view name, std::string_view engine,
+                                       const std::map<std::string, double>& params, Inputs& io) {
+    std::string keyword, mismatch, nearest;
+    bool found = false;
+    int form = -1;  // the law's response form (torque laws), for the nearest equivalents
+    const auto one = [&]<class L>() {
+      if (L::info.name != name) return;
+      found = true;
+      if constexpr (TorqueLawTraits<L>) form = static_cast<int>(L::expected.response);
+      if constexpr (requires(const typename L::Params& q) {
+                      L::engine_counterparts;
+                      { L::engine_inputs(q, io) } -> std::same_as<Inputs>;
+                    }) {
+        for (const EngineCounterpart& c : L::engine_counterparts)
+          if (c.engine == engine) keyword = c.keyword;
+        if (keyword.empty()) return;
+        const typename L::Params q = params_from_map<typename L::Params>(name, params);
+        io = L::engine_inputs(q, io);
+        const auto back = params_to_map(L::for_engine(io));
+        for (const auto& [k, v] : params_to_map(q)) {
+          const double w = back.at(k);
+          if (std::abs(v - w) > 1e-9 * std::max(std::abs(v), std::abs(w))) {
+            mismatch += (mismatch.empty() ? "" : ", ") + ("'" + k + "' = " + format_number(v));
+            nearest += (nearest.empty() ? "" : ", ") + (k + " = " + format_number(w));
+          }
+        }
+      }
+    };
+    (one.template operator()<Laws>(), ...);
+    if (!found)
+      throw ParameterError("unknown " + std::string(kind_name()) + " law '" + std::string(name) + "'; valid: " + names_joined());
+    if (keyword.empty()) {
+      std::string same, other;
+      const auto list = [&]<class L>() {
+        if constexpr (requires { L::engine_counterparts; }) {
+          for (const EngineCounterpart& c : L::engine_counterparts) {
+            if (c.engine != engine) continue;
+            bool same_form = false;
+            if constexpr (TorqueLawTraits<L>) same_form = static_cast<int>(L::expected.response) == form;
+            std::string& to = same_form ? same : other;
+            to += (to.empty() ? "" : ", ") + (std::string(c.keyword) + " (rollbench's " + std::string(L::info.name) + ")");
+          }
+        }
+      };
+      (list.template operator()<Laws>(), ...);
+      std::string near = same.empty() ? (other.empty() ? std::string("none") : other)
+                                      : same + " (the same response form)" + (other.empty() ? "" : "; other: " + other);
+      throw ParameterError(std::string(kind_name()) + " law '" + std::string(name) + "' has no " + std::string(engine) +
+                           " counterpart (its trait engine_counterparts); nearest " + std::string(engine) +
+                           " laws: " + near + "; what differs is stated in each law's header (rollbench laws NAME)");
+    }
+    if (!mismatch.empty())
+      throw ParameterError(std::string(kind_name()) + " law '" + std::string(name) + "' as " + std::string(engine) + " `" +
+                           keyword + "`: the engine cannot hold " + mismatch + "; nearest it expresses: " + nearest);
+    return keyword;
   }
 
   // The parameters of the normal law `name` set up for the target t (its trait with_stiffness,

@@ -170,7 +170,29 @@ struct EngineRolling {
   double mu_r = 0;  // the engine's torque limit is mu_r R* |F_n|, −
   double k_r = 0;   // its rolling stiffness as a pseudo-force stiffness (angular stiffness k_r R*²), N/m
   double k_n = 0;   // the contact's normal stiffness, N/m (for a law whose stiffness is a multiple of it)
+  double gamma_r = 0;  // its rolling dashpot as a pseudo-force coefficient (LAMMPS gamma_roll), N·s/m
 };
+// The engines' linear normal law, F_n = k_n δ + g m_eff dδ/dt (LAMMPS `hooke k_n g damping
+// mass_velocity`, LIGGGHTS `model hooke/stiffness` kn, gamman): a damping proportional to the pair's
+// reduced mass, matched at the reference pair of reduced mass m_eff (`rollbench export`).
+struct EngineNormal {
+  double k_n = 0;    // N/m
+  double g = 0;      // mass-proportional damping, 1/s
+  double m_eff = 0;  // reduced mass of the pair the damping is matched at, kg (the context)
+};
+// The engines' tangential spring–dashpot–Coulomb slider (LAMMPS `tangential linear_history`,
+// LIGGGHTS `tangential history`): one friction coefficient.
+struct EngineTangential {
+  double k_t = 0;      // N/m
+  double gamma_t = 0;  // tangential dashpot at the reference pair, kg/s
+  double mu = 0;       // Coulomb coefficient, −
+};
+// Export of a case (`rollbench export`): a law with engine counterparts also states the engine's
+// inputs for its parameters, the inverse of for_engine:
+//   static Inputs engine_inputs(const Params&, Inputs context);  // context: the contact fields
+//   (k_n of EngineRolling, m_eff of EngineNormal) filled in, the law's fields returned;
+// the registry checks for_engine(engine_inputs(p)) == p, so a parameter the engine cannot hold is
+// an error naming it and the nearest value the engine can express (registry `engine_inputs_for`).
 // An engine law that a rollbench law computes (the same torque for the same motion, up to what
 // the law's header says differs): the race compares the engine with this law, set up by the
 // law's `for_engine`.
@@ -217,8 +239,9 @@ template <class Law>
 concept RollingLawTraits = TorqueLawTraits<Law> && requires(const Law& law, const PairPoint& p, const PairMotion& m) {
   { law.loop_form(p, m) } -> std::same_as<LoopForm>;
   requires std::same_as<typename std::remove_cvref_t<decltype(Law::engine_counterparts)>::value_type, EngineCounterpart>;
-  requires Law::engine_counterparts.size() == 0 || requires(const EngineRolling& e) {
+  requires Law::engine_counterparts.size() == 0 || requires(const EngineRolling& e, const typename Law::Params& p) {
     { Law::for_engine(e) } -> std::same_as<typename Law::Params>;
+    { Law::engine_inputs(p, e) } -> std::same_as<EngineRolling>;
   };
 };
 

@@ -37,6 +37,21 @@ struct LinearSpringDashpot {
   // traits.hpp: k_n is the target's stiffness; the dashpot gives the restitution itself (γ_n from
   // e and each pair's m_eff, below), so m_eff, δ and R are not needed
   static Params with_stiffness(const NormalTarget& t) { return Params{t.k_n, t.restitution}; }
+  // LAMMPS `hooke k_n g damping mass_velocity` and LIGGGHTS `model hooke/stiffness` (kn, gamman =
+  // g) are this spring with a dashpot g m_eff: rollbench's γ_n(m_eff) at the reference pair of
+  // reduced mass e.m_eff only (γ_n/m_eff ∝ m_eff^−1/2 here, g the same for every pair there).
+  static constexpr std::array engine_counterparts{EngineCounterpart{"lammps", "hooke"},
+                                                  EngineCounterpart{"liggghts", "model hooke/stiffness"}};
+  static EngineNormal engine_inputs(const Params& q, EngineNormal e) {
+    e.k_n = q.k_n;
+    e.g = LinearSpringDashpot(q).damping(e.m_eff) / e.m_eff;
+    return e;
+  }
+  // e from g at m_eff: c = g sqrt(m_eff/k_n)/2, e = exp(−π c/sqrt(1 − c²))
+  static Params for_engine(const EngineNormal& e) {
+    const double c = 0.5 * e.g * std::sqrt(e.m_eff / e.k_n);
+    return Params{e.k_n, c >= 1.0 ? 0.0 : std::exp(-kPi * c / std::sqrt(1.0 - c * c))};
+  }
 
   Params p;
   LinearSpringDashpot() = default;

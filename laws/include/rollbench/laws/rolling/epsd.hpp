@@ -77,6 +77,13 @@ struct Epsd {
     q.f = 0.0;
     return q;
   }
+  // the inverse (`rollbench export`): k_r = c k_n μ_r² (pseudo-force stiffness), no dashpot
+  static EngineRolling engine_inputs(const Params& q, EngineRolling e) {
+    e.mu_r = q.mu_r;
+    e.k_r = q.c * e.k_n * q.mu_r * q.mu_r;
+    e.gamma_r = 0.0;
+    return e;
+  }
   static constexpr Expectation expected{Objectivity::always, true, Response::elastic_plastic, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::total;
   // M_m = μ_r R* |F_n|: μ_r = t.mu_r. The stiffness is the source's own, k_r = c k_n μ_r² R*²

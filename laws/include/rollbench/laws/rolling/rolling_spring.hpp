@@ -169,7 +169,14 @@ struct LudingSpring : RollingSpringOn<&rolling_velocity_luding> {
   // k_r = k_roll, mu_r = mu_roll; LAMMPS takes R* from the radii and its limit from |F_n|
   // (total), rollbench R* from the lever arms a = R − δ/2 and the limit from F_lim (elastic).
   static constexpr std::array engine_counterparts{EngineCounterpart{"lammps", "rolling sds"}};
-  static Params for_engine(const EngineRolling& e) { return {e.k_r, 0.0, e.mu_r, e.mu_r}; }
+  static Params for_engine(const EngineRolling& e) { return {e.k_r, e.gamma_r, e.mu_r, e.mu_r}; }
+  // the inverse (`rollbench export`): one mu_roll, so mu_r_d must equal mu_r_s
+  static EngineRolling engine_inputs(const Params& q, EngineRolling e) {
+    e.k_r = q.k_r;
+    e.gamma_r = q.gamma_r;
+    e.mu_r = q.mu_r_s;
+    return e;
+  }
   static constexpr Expectation expected{Objectivity::always, true, Response::elastic_plastic, Passivity::always};
   LoopForm loop_form(const PairPoint& pp, const PairMotion&) const { return spring_loop_form(pp, 1.0); }
   LudingSpring() = default;

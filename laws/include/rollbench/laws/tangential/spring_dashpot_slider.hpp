@@ -46,6 +46,18 @@ struct TangentialSpringDashpotSlider {
                              " is not allowed; allowed range [0, mu_s = " + format_number(mu_s) + "]");
     }
   };
+  // LAMMPS `tangential linear_history k_t x_gamma_t mu` and LIGGGHTS `tangential history` (kt,
+  // coefficientFriction) are this slider with one Coulomb coefficient (mu_s = mu_d) and their
+  // own stiffness (use_normal_stiffness off); their limit is mu |F_n| (total), rollbench's mu F_lim.
+  static constexpr std::array engine_counterparts{EngineCounterpart{"lammps", "tangential linear_history"},
+                                                  EngineCounterpart{"liggghts", "tangential history"}};
+  static EngineTangential engine_inputs(const Params& q, EngineTangential e) {
+    e.k_t = q.k_t;
+    e.gamma_t = q.gamma_t;
+    e.mu = q.mu_s;
+    return e;
+  }
+  static Params for_engine(const EngineTangential& e) { return Params{e.k_t, e.gamma_t, e.mu, e.mu, 0.0}; }
   struct State {
     Vec3 xi;  // spring elongation, m
   };

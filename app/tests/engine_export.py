@@ -1,0 +1,185 @@
+#!/usr/bin/env python3
+"""ctest engine_export_lammps (label engines): `rollbench export` -> `mpirun -np 2 lmp` ->
+`rollbench import`, and the engine's run against rollbench's own `rollbench run` of the same case.
+
+Case (app/tests/engine_case.json): 400 disks (2D), radii uniform in [0.9, 1.1] mm, prepared by
+rollbench at P = 1000 N/m (preparation friction 0.1); Lees-Edwards simple shear at constant volume,
+I = 0.01 (at the sample's pressure), strain 1; linear normal law k_n = 1e6 N/m, e = 0.5; slider
+k_t = 2/7 k_n, mu = 0.5; rolling luding_spring (M5) k_r = 0.25 k_n, mu_r = 0.1 -> LAMMPS
+`rolling sds` (the law's trait engine_counterparts).
+
+Criterion (stated, not tuned): for Z, sigma_gg and tau/P, the time average over the steady window
+gamma in [0.5, 1.0] is the mean of 5 block means (blocks of 0.1 strain, rows every 0.01), its
+standard error SE = s(block means)/sqrt(5); the engine and rollbench agree when
+|mean_engine - mean_rollbench| <= 3 sqrt(SE_engine^2 + SE_rollbench^2).
+
+Before the engine part (run also without the engines): export refuses, naming what the engine
+lacks, the nearest equivalent and what differs, a stress servo, Lees-Edwards on LIGGGHTS, a rolling
+law with no LAMMPS counterpart, and mu_r_s != mu_r_d (one mu_roll); import refuses a changed line
+of the engine's curve file naming file and line. Exit 77 (ctest SKIP) when lmp or mpirun is missing.
+"""
+import csv
+import json
+import math
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+RB, WORK, CASE = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_NUM_THREADS="1",
+           OMPI_MCA_btl_vader_single_copy_mechanism="none")
+K = 3.0
+WINDOW = (0.5, 1.0)
+BLOCKS = 5
+failures = []
+
+
+def run(cmd, cwd, ok=True):
+    p = subprocess.run(cmd, cwd=cwd, env=ENV, capture_output=True, text=True)
+    if ok and p.returncode != 0:
+        sys.exit(f"FAILED: {' '.join(map(str, cmd))}\n{p.stdout[-3000:]}{p.stderr[-3000:]}")
+    return p
+
+
+def refused(what, cmd, cwd, needles):
+    p = run(cmd, cwd, ok=False)
+    msg = p.stdout + p.stderr
+    if p.returncode == 0 or not all(n in msg for n in needles):
+        failures.append(f"{what}: exit {p.returncode}, expected a refusal naming {needles}; got: {msg.strip()[-400:]}")
+    else:
+        print(f"refused as expected: {what}: {msg.strip().splitlines()[-1][:300]}")
+
+
+if WORK.exists():
+    shutil.rmtree(WORK)
+WORK.mkdir(parents=True)
+base = json.loads(CASE.read_text())
+(WORK / "case.json").write_text(json.dumps(base, indent=1))
+
+
+def variant(name, edit):
+    c = json.loads(json.dumps(base))
+    edit(c)
+    (WORK / name).write_text(json.dumps(c, indent=1))
+    return name
+
+
+# the sample is prepared once (rollbench's preparation), every variant reuses it
+run([RB, "run", "--case", "case.json", "--write-lammps-data", "prepared.data"], WORK)
+refused("stress servo", [RB, "export", "--engine", "lammps", "--case",
+        variant("servo.json", lambda c: c["case"].update(control="stress_servo")), "--out", "x1"], WORK,
+        ["stress_servo", "nearest equivalent", "constant_volume", "what differs"])
+refused("Lees-Edwards on LIGGGHTS", [RB, "export", "--engine", "liggghts", "--case", "case.json", "--out", "x2"], WORK,
+        ["lees_edwards", "nearest equivalent", "walls", "what differs"])
+refused("rolling law without a LAMMPS counterpart", [RB, "export", "--engine", "lammps", "--case",
+        variant("kb.json", lambda c: c["case"]["model"].update(rolling="kuhn_bagi_spring")), "--out", "x3"], WORK,
+        ["kuhn_bagi_spring", "no lammps counterpart", "rolling sds", "luding_spring"])
+refused("two rolling coefficients", [RB, "export", "--engine", "lammps", "--case",
+        variant("mud.json", lambda c: c["case"]["model"]["rolling_params"].update(mu_r_d=0.05)), "--out", "x4"], WORK,
+        ["mu_r_d", "0.05", "nearest", "mu_r_d = 0.1"])
+for d in ("x1", "x2", "x3", "x4"):
+    if (WORK / d / "rollbench_export.json").exists():
+        failures.append(f"a refused export left a finished-looking {d}/rollbench_export.json")
+
+missing = [e for e in ("lmp", "mpirun") if shutil.which(e) is None]
+if missing:
+    if failures:
+        sys.exit("FAILED:\n  " + "\n  ".join(failures))
+    print(f"SKIP: {', '.join(missing)} not found (./run.sh installs lammps and openmpi-bin)")
+    sys.exit(77)
+
+out = WORK / "lammps"
+run([RB, "export", "--engine", "lammps", "--case", "case.json", "--out", str(out)], WORK)
+t0 = time.time()
+run(["mpirun", "-np", "2", "--bind-to", "none", "lmp", "-in", "in.rollbench", "-log", "log.rollbench"], out)
+t_engine = time.time() - t0
+run([RB, "import", "--engine", "lammps", str(out)], WORK)
+t0 = time.time()
+run([RB, "run", "--case", "case.json", "--threads", "1", "--csv", "rollbench_curve.csv", "--json", "rollbench_result.json"], WORK)
+t_rb = time.time() - t0
+
+# import is strict: a changed number in the engine's curve file is refused naming file and line
+curve = (out / "curve.engine.txt").read_text().splitlines()
+bad = list(curve)
+bad[5] = bad[5].replace(" ", " x", 1)
+(out / "curve.engine.txt").write_text("\n".join(bad) + "\n")
+refused("a changed curve line", [RB, "import", "--engine", "lammps", str(out), "--csv", "bad.csv", "--json", "bad.json"],
+        WORK, ["curve.engine.txt:6", "not a finite number"])
+(out / "curve.engine.txt").write_text("\n".join(curve) + "\n")
+refused("import as the other engine", [RB, "import", "--engine", "liggghts", str(out), "--csv", "bad.csv", "--json", "bad.json"],
+        WORK, ["rollbench_export.json", "lammps"])
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def steady(rs, col):
+    """mean of BLOCKS block means over WINDOW and its standard error"""
+    width = (WINDOW[1] - WINDOW[0]) / BLOCKS
+    blocks = [[] for _ in range(BLOCKS)]
+    for r in rs:
+        g = float(r["gamma"])
+        if WINDOW[0] <= g <= WINDOW[1] + 1e-9:
+            blocks[min(BLOCKS - 1, int((g - WINDOW[0]) / width))].append(float(r[col]))
+    if any(len(b) < 3 for b in blocks):
+        sys.exit(f"FAILED: a block of the window {WINDOW} has fewer than 3 rows: {[len(b) for b in blocks]}")
+    means = [statistics.fmean(b) for b in blocks]
+    return statistics.fmean(means), statistics.stdev(means) / math.sqrt(BLOCKS)
+
+
+eng, rb = rows(out / "curve.csv"), rows(WORK / "rollbench_curve.csv")
+with open(WORK / "rollbench_curve.csv") as f:
+    header_rb = f.readline()
+with open(out / "curve.csv") as f:
+    header_eng = f.readline()
+if header_rb != header_eng:
+    failures.append("the imported curve.csv header differs from rollbench run --csv's")
+res_e, res_r = json.loads((out / "result.json").read_text()), json.loads((WORK / "rollbench_result.json").read_text())
+for k in ("mean_coordination", "mean_tau_over_p", "mean_pressure", "dt", "shear_rate", "particles"):
+    if k not in res_e:
+        failures.append(f"result.json of the import lacks key {k} of rollbench run's result")
+if res_e.get("engine") != "lammps":
+    failures.append("result.json of the import does not state engine = lammps")
+if abs(res_e["dt"] - res_r["dt"]) > 1e-12 * res_r["dt"] or abs(res_e["shear_rate"] - res_r["shear_rate"]) > 1e-9 * res_r["shear_rate"]:
+    failures.append(f"dt or shear rate differ: engine {res_e['dt']}, {res_e['shear_rate']}; rollbench {res_r['dt']}, {res_r['shear_rate']}")
+
+# step 0: the same packing, velocities and laws, before the trajectories part: the export's
+# mapping itself (masses of the 2D density, the imposed flow, the contact geometry) is checked
+# exactly where it can be: Z and the translational kinetic energy equal, sigma_gg within 0.1 %
+# (rollbench adds the kinetic stress and its dashpot is the pair's own, the engine's g m_eff)
+e0, r0 = eng[0], rb[0]
+if e0["coordination"] != r0["coordination"]:
+    failures.append(f"step 0: Z {e0['coordination']} (engine) != {r0['coordination']} (rollbench)")
+if abs(float(e0["kinetic_translational_j"]) / float(r0["kinetic_translational_j"]) - 1) > 1e-6:
+    failures.append(f"step 0: kinetic energy {e0['kinetic_translational_j']} (engine) != {r0['kinetic_translational_j']}")
+if abs(float(e0["normal_stress_g_pa"]) / float(r0["normal_stress_g_pa"]) - 1) > 1e-3:
+    failures.append(f"step 0: sigma_gg {e0['normal_stress_g_pa']} (engine) vs {r0['normal_stress_g_pa']} beyond 0.1 %")
+print(f"step 0: Z {e0['coordination']} / {r0['coordination']}, E_kin {e0['kinetic_translational_j']} / "
+      f"{r0['kinetic_translational_j']} J, sigma_gg {e0['normal_stress_g_pa']} / {r0['normal_stress_g_pa']} N/m (engine / rollbench)")
+
+lines = [f"window gamma in [{WINDOW[0]}, {WINDOW[1]}], {BLOCKS} blocks; agree when |diff| <= {K} sqrt(SE_e^2 + SE_r^2)",
+         f"{'quantity':22s} {'rollbench':>22s} {'lammps (2 ranks)':>22s} {'diff':>10s} {'bound':>10s}  verdict"]
+for label, col in (("Z", "coordination"), ("sigma_gg (N/m)", "normal_stress_g_pa"), ("tau/P", "tau_over_p")):
+    mr, sr = steady(rb, col)
+    me, se = steady(eng, col)
+    bound = K * math.hypot(sr, se)
+    ok = abs(me - mr) <= bound
+    lines.append(f"{label:22s} {mr:12.5g} +- {sr:<8.2g} {me:12.5g} +- {se:<8.2g} {me - mr:10.3g} {bound:10.3g}  "
+                 f"{'agree' if ok else 'DISAGREE'}")
+    if not ok:
+        failures.append(f"{label}: engine {me:.5g} +- {se:.2g}, rollbench {mr:.5g} +- {sr:.2g}: |diff| {abs(me - mr):.3g} > {bound:.3g}")
+lines.append(f"run times: rollbench {t_rb:.1f} s (1 thread; loop {res_r['timing']['wall_seconds']:.1f} s), "
+             f"lammps {t_engine:.1f} s (mpirun -np 2; loop {res_e['timing']['wall_seconds']:.1f} s), "
+             f"{res_e['timing']['steps']} steps, {res_e['particles']} disks")
+report = "\n".join(lines)
+print(report)
+(WORK / "comparison.txt").write_text(report + "\n")
+if failures:
+    sys.exit("FAILED:\n  " + "\n  ".join(failures))
+print("OK")
