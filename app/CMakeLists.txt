@@ -38,8 +38,13 @@ if(BUILD_TESTING)
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_Interpreter_FOUND)
     add_test(NAME engine_export_lammps
-      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_export.py $<TARGET_FILE:rollbench>
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_export.py lammps $<TARGET_FILE:rollbench>
               ${CMAKE_CURRENT_BINARY_DIR}/engine_export_work ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_case.json)
     set_tests_properties(engine_export_lammps PROPERTIES LABELS "engines;cli" TIMEOUT 600 SKIP_RETURN_CODE 77)
+    add_test(NAME engine_export_liggghts
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_export.py liggghts $<TARGET_FILE:rollbench>
+              ${CMAKE_CURRENT_BINARY_DIR}/engine_export_liggghts_work ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_case_walls.json)
+    # LIGGGHTS at 2 ranks on this shared 2-core machine: 120 s of the test's 160 s (1 rank: 4.5 s for the same steps)
+    set_tests_properties(engine_export_liggghts PROPERTIES LABELS "engines;cli;slow" TIMEOUT 900 SKIP_RETURN_CODE 77)
   endif()
 endif()

@@ -155,13 +155,13 @@ std::string lammps_contact(const MappedLaws& L) {
 // The output block both engines share: one row every out_steps steps of the columns that
 // `rollbench import` reads (engine_files.hpp kEngineColumns), written by fix ave/time.
 std::string output_block(const Geometry& G, const ra::Sample& s, const Plan& P, bool walls, const std::string& wf_lo,
-                         const std::string& wf_hi) {
+                         const std::string& wf_hi, const std::string& temp_id, bool fix_print) {
   std::ostringstream o;
   o.precision(17);
   const std::string gc(1, G.gc);
   o << "# outputs (rollbench import reads " << kEngineCurveFile << ")\n";
   o << "compute rb_c all contact/atom\ncompute rb_cs all reduce sum c_rb_c\n";
-  o << "compute rb_p all pressure NULL virial\n";
+  o << "compute rb_p all pressure " << temp_id << " virial\n";  // the virial only: no temperature enters
   o << "compute rb_r all property/atom radius\n";
   if (walls) {
     const double lo = G.g == 1 ? s.lo.y : s.lo.z, hi = G.g == 1 ? s.hi.y : s.hi.z;
@@ -191,8 +191,19 @@ std::string output_block(const Geometry& G, const ra::Sample& s, const Plan& P, 
   // spin about the vorticity axis ĝ × x̂ (−z in 2D, +y in 3D)
   o << "variable rb_spin equal " << (G.dim == 3 ? "" : "-") << "c_rb_oms\n";
   o << "compute rb_kec all ke\nvariable rb_ke equal c_rb_kec\n";
-  o << "fix rb_out all ave/time 1 1 " << P.out_steps << " v_rb_time v_rb_Z v_rb_vol v_rb_sxx v_rb_syy v_rb_szz v_rb_sxy "
-    << "v_rb_sxz v_rb_syz v_rb_tau v_rb_taugx v_rb_sgg v_rb_spin v_rb_ke file " << kEngineCurveFile << " format \" %.17g\"\n";
+  if (!fix_print) {
+    o << "fix rb_out all ave/time 1 1 " << P.out_steps;
+    for (auto c : kEngineColumns) o << " v_" << c;
+    o << " file " << kEngineCurveFile << " format \" %.17g\"\n";
+  } else {
+    // LIGGGHTS's fix ave/time has no format keyword (6 digits): fix print, whose variable
+    // substitution writes %.15g, with the same header as ave/time's
+    o << "variable rb_step equal step\nfix rb_out all print " << P.out_steps << " \"${rb_step}";
+    for (auto c : kEngineColumns) o << " ${" << c << "}";
+    o << "\" file " << kEngineCurveFile << " screen no title \"# TimeStep";
+    for (auto c : kEngineColumns) o << " v_" << c;
+    o << "\"\n";
+  }
   o << "thermo " << P.out_steps << "\nthermo_style custom step atoms v_rb_Z v_rb_sgg v_rb_tau\nthermo_modify norm no\n";
   return o.str();
 }
@@ -223,7 +234,7 @@ std::string lammps_deck(const ra::Sample& s, const ra::CaseConfig& c, const Geom
   o << (G.dim == 3 ? "fix rb_nve all nve/sphere\n" : "fix rb_nve all nve/sphere disc\nfix rb_2d all enforce2d\n");
   if (le)  // simple shear of the periodic cell: tilt rate γ̇ L_g, velocities remapped across g (Lees–Edwards)
     o << "fix rb_shear all deform 1 " << (G.dim == 3 ? "xz" : "xy") << " erate " << num(P.gdot) << " remap v\n";
-  o << output_block(G, s, P, !le, "f_rb_wlo", "f_rb_whi");
+  o << output_block(G, s, P, !le, "f_rb_wlo", "f_rb_whi", "NULL", false);
   o << "run " << P.shear_steps << "\n";
   return o.str();
 }
@@ -257,7 +268,7 @@ std::string liggghts_deck(const ra::Sample& s, const ra::CaseConfig& c, const Ge
   o << "fix rb_whi all wall/gran " << model << " primitive type 1 " << plane << " " << num(hi) << " shear x " << num(V / 2)
     << " store_force yes\n";
   o << (G.dim == 3 ? "fix rb_nve all nve/sphere\n" : "fix rb_nve all nve/sphere\nfix rb_2d all enforce2d\n");
-  std::string out = output_block(G, s, P, true, "f_force_rb_wlo", "f_force_rb_whi");
+  std::string out = output_block(G, s, P, true, "f_force_rb_wlo", "f_force_rb_whi", "thermo_temp", true);
   // LIGGGHTS's store_force array is fx fy fz (columns 1–3), LAMMPS's contacts array has the
   // wall's id first (fx at column 2)
   for (const std::string f : {"f_force_rb_wlo", "f_force_rb_whi"})

@@ -173,9 +173,15 @@ void import_dir(const ImportOptions& o) {
     bad(curve_file, 0, "the last row is step " + std::to_string(static_cast<long long>(raw.back()[0])) + "; expected step " +
                            std::to_string(last) + " (the last multiple of " + std::to_string(out_steps) + " in the run's " +
                            std::to_string(shear_steps) + " steps): an unfinished run?");
-  if (raw.size() != static_cast<std::size_t>(last / out_steps + 1))
-    bad(curve_file, 0, std::to_string(raw.size()) + " rows; expected " + std::to_string(last / out_steps + 1) +
-                           " (steps 0, " + std::to_string(out_steps) + ", …, " + std::to_string(last) + ")");
+  // every multiple once, from step 0 (fix ave/time) or the first period (LIGGGHTS's fix print)
+  const long long first = static_cast<long long>(raw.front()[0]);
+  if (first != 0 && first != out_steps)
+    bad(curve_file, 0, "the first row is step " + std::to_string(first) + "; expected 0 or " + std::to_string(out_steps));
+  for (std::size_t k = 1; k < raw.size(); ++k)
+    if (static_cast<long long>(raw[k][0]) != static_cast<long long>(raw[k - 1][0]) + out_steps)
+      bad(curve_file, 0, "row " + std::to_string(k + 1) + " is step " + std::to_string(static_cast<long long>(raw[k][0])) +
+                             "; expected " + std::to_string(static_cast<long long>(raw[k - 1][0]) + out_steps) +
+                             " (one row every " + std::to_string(out_steps) + " steps)");
 
   std::vector<ra::CurveRow> rows;
   for (const auto& v : raw) {

@@ -1,8 +1,14 @@
 #!/usr/bin/env python3
-"""ctest engine_export_lammps (label engines): `rollbench export` -> `mpirun -np 2 lmp` ->
-`rollbench import`, and the engine's run against rollbench's own `rollbench run` of the same case.
+"""ctest engine_export_lammps / engine_export_liggghts (label engines): `rollbench export` ->
+`mpirun -np 2 lmp` (or liggghts) -> `rollbench import`, and the engine's run against rollbench's own
+`rollbench run` of the same case. Usage: engine_export.py ENGINE ROLLBENCH WORK_DIR CASE_JSON.
 
-Case (app/tests/engine_case.json): 400 disks (2D), radii uniform in [0.9, 1.1] mm, prepared by
+LIGGGHTS case (app/tests/engine_case_walls.json): the same disks prepared between walls, wall-driven
+shear (LIGGGHTS cannot shear a periodic cell), rolling epsd with c = k_t/(k_n mu_r^2) -> LIGGGHTS
+`rolling_friction epsd2` (whose rolling stiffness is kt R*^2); in 2D LIGGGHTS's disk inertia is
+(2/5) m R^2 (no disc option), rollbench's (1/2) m R^2: a stated difference of the comparison.
+
+LAMMPS case (app/tests/engine_case.json): 400 disks (2D), radii uniform in [0.9, 1.1] mm, prepared by
 rollbench at P = 1000 N/m (preparation friction 0.1); Lees-Edwards simple shear at constant volume,
 I = 0.01 (at the sample's pressure), strain 1; linear normal law k_n = 1e6 N/m, e = 0.5; slider
 k_t = 2/7 k_n, mu = 0.5; rolling luding_spring (M5) k_r = 0.25 k_n, mu_r = 0.1 -> LAMMPS
@@ -29,7 +35,8 @@ import sys
 import time
 from pathlib import Path
 
-RB, WORK, CASE = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
+ENGINE, RB, WORK, CASE = sys.argv[1], sys.argv[2], Path(sys.argv[3]), Path(sys.argv[4])
+EXE = {"lammps": "lmp", "liggghts": "liggghts"}[ENGINE]
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_NUM_THREADS="1",
            OMPI_MCA_btl_vader_single_copy_mechanism="none")
 K = 3.0
@@ -70,34 +77,43 @@ def variant(name, edit):
 
 # the sample is prepared once (rollbench's preparation), every variant reuses it
 run([RB, "run", "--case", "case.json", "--write-lammps-data", "prepared.data"], WORK)
-refused("stress servo", [RB, "export", "--engine", "lammps", "--case",
-        variant("servo.json", lambda c: c["case"].update(control="stress_servo")), "--out", "x1"], WORK,
-        ["stress_servo", "nearest equivalent", "constant_volume", "what differs"])
-refused("Lees-Edwards on LIGGGHTS", [RB, "export", "--engine", "liggghts", "--case", "case.json", "--out", "x2"], WORK,
-        ["lees_edwards", "nearest equivalent", "walls", "what differs"])
-refused("rolling law without a LAMMPS counterpart", [RB, "export", "--engine", "lammps", "--case",
-        variant("kb.json", lambda c: c["case"]["model"].update(rolling="kuhn_bagi_spring")), "--out", "x3"], WORK,
-        ["kuhn_bagi_spring", "no lammps counterpart", "rolling sds", "luding_spring"])
-refused("two rolling coefficients", [RB, "export", "--engine", "lammps", "--case",
-        variant("mud.json", lambda c: c["case"]["model"]["rolling_params"].update(mu_r_d=0.05)), "--out", "x4"], WORK,
-        ["mu_r_d", "0.05", "nearest", "mu_r_d = 0.1"])
-for d in ("x1", "x2", "x3", "x4"):
-    if (WORK / d / "rollbench_export.json").exists():
-        failures.append(f"a refused export left a finished-looking {d}/rollbench_export.json")
+if ENGINE == "lammps":  # the refusals depend on the case, not on the engine run: checked once
+    refused("stress servo", [RB, "export", "--engine", "lammps", "--case",
+            variant("servo.json", lambda c: c["case"].update(control="stress_servo")), "--out", "x1"], WORK,
+            ["stress_servo", "nearest equivalent", "constant_volume", "what differs"])
+    refused("Lees-Edwards on LIGGGHTS", [RB, "export", "--engine", "liggghts", "--case", "case.json", "--out", "x2"], WORK,
+            ["lees_edwards", "nearest equivalent", "walls", "what differs"])
+    refused("rolling law without a LAMMPS counterpart", [RB, "export", "--engine", "lammps", "--case",
+            variant("kb.json", lambda c: c["case"]["model"].update(rolling="kuhn_bagi_spring")), "--out", "x3"], WORK,
+            ["kuhn_bagi_spring", "no lammps counterpart", "rolling sds", "luding_spring"])
+    refused("two rolling coefficients", [RB, "export", "--engine", "lammps", "--case",
+            variant("mud.json", lambda c: c["case"]["model"]["rolling_params"].update(mu_r_d=0.05)), "--out", "x4"], WORK,
+            ["mu_r_d", "0.05", "nearest", "mu_r_d = 0.1"])
+    for d in ("x1", "x2", "x3", "x4"):
+        if (WORK / d / "rollbench_export.json").exists():
+            failures.append(f"a refused export left a finished-looking {d}/rollbench_export.json")
 
-missing = [e for e in ("lmp", "mpirun") if shutil.which(e) is None]
+else:
+    refused("epsd's stiffness other than epsd2's", [RB, "export", "--engine", "liggghts", "--case",
+            variant("c.json", lambda c: c["case"]["model"]["rolling_params"].update(c=3)), "--out", "x5"], WORK,
+            ["epsd2", "kt", "nearest equivalent", "c = k_t/(k_n mu_r^2) = 28.57"])
+    refused("rolling law without a LIGGGHTS counterpart", [RB, "export", "--engine", "liggghts", "--case",
+            variant("m5.json", lambda c: c["case"]["model"].update(rolling="luding_spring", rolling_params={})),
+            "--out", "x6"], WORK, ["luding_spring", "no liggghts counterpart", "rolling_friction epsd2", "epsd"])
+
+missing = [e for e in (EXE, "mpirun") if shutil.which(e) is None]
 if missing:
     if failures:
         sys.exit("FAILED:\n  " + "\n  ".join(failures))
-    print(f"SKIP: {', '.join(missing)} not found (./run.sh installs lammps and openmpi-bin)")
+    print(f"SKIP: {', '.join(missing)} not found (./run.sh installs lammps, liggghts and openmpi-bin)")
     sys.exit(77)
 
-out = WORK / "lammps"
-run([RB, "export", "--engine", "lammps", "--case", "case.json", "--out", str(out)], WORK)
+out = WORK / ENGINE
+run([RB, "export", "--engine", ENGINE, "--case", "case.json", "--out", str(out)], WORK)
 t0 = time.time()
-run(["mpirun", "-np", "2", "--bind-to", "none", "lmp", "-in", "in.rollbench", "-log", "log.rollbench"], out)
+run(["mpirun", "-np", "2", "--bind-to", "none", EXE, "-in", "in.rollbench", "-log", "log.rollbench"], out)
 t_engine = time.time() - t0
-run([RB, "import", "--engine", "lammps", str(out)], WORK)
+run([RB, "import", "--engine", ENGINE, str(out)], WORK)
 t0 = time.time()
 run([RB, "run", "--case", "case.json", "--threads", "1", "--csv", "rollbench_curve.csv", "--json", "rollbench_result.json"], WORK)
 t_rb = time.time() - t0
@@ -105,13 +121,14 @@ t_rb = time.time() - t0
 # import is strict: a changed number in the engine's curve file is refused naming file and line
 curve = (out / "curve.engine.txt").read_text().splitlines()
 bad = list(curve)
-bad[5] = bad[5].replace(" ", " x", 1)
+bad[5 if ENGINE == "lammps" else 4] = bad[5 if ENGINE == "lammps" else 4].replace(" ", " x", 1)
 (out / "curve.engine.txt").write_text("\n".join(bad) + "\n")
-refused("a changed curve line", [RB, "import", "--engine", "lammps", str(out), "--csv", "bad.csv", "--json", "bad.json"],
-        WORK, ["curve.engine.txt:6", "not a finite number"])
+refused("a changed curve line", [RB, "import", "--engine", ENGINE, str(out), "--csv", "bad.csv", "--json", "bad.json"],
+        WORK, [f"curve.engine.txt:{6 if ENGINE == 'lammps' else 5}", "not a finite number"])
 (out / "curve.engine.txt").write_text("\n".join(curve) + "\n")
-refused("import as the other engine", [RB, "import", "--engine", "liggghts", str(out), "--csv", "bad.csv", "--json", "bad.json"],
-        WORK, ["rollbench_export.json", "lammps"])
+other = "liggghts" if ENGINE == "lammps" else "lammps"
+refused("import as the other engine", [RB, "import", "--engine", other, str(out), "--csv", "bad.csv", "--json", "bad.json"],
+        WORK, ["rollbench_export.json", ENGINE])
 
 
 def rows(path):
@@ -144,8 +161,8 @@ res_e, res_r = json.loads((out / "result.json").read_text()), json.loads((WORK /
 for k in ("mean_coordination", "mean_tau_over_p", "mean_pressure", "dt", "shear_rate", "particles"):
     if k not in res_e:
         failures.append(f"result.json of the import lacks key {k} of rollbench run's result")
-if res_e.get("engine") != "lammps":
-    failures.append("result.json of the import does not state engine = lammps")
+if res_e.get("engine") != ENGINE:
+    failures.append(f"result.json of the import does not state engine = {ENGINE}")
 if abs(res_e["dt"] - res_r["dt"]) > 1e-12 * res_r["dt"] or abs(res_e["shear_rate"] - res_r["shear_rate"]) > 1e-9 * res_r["shear_rate"]:
     failures.append(f"dt or shear rate differ: engine {res_e['dt']}, {res_e['shear_rate']}; rollbench {res_r['dt']}, {res_r['shear_rate']}")
 
@@ -154,17 +171,20 @@ if abs(res_e["dt"] - res_r["dt"]) > 1e-12 * res_r["dt"] or abs(res_e["shear_rate
 # exactly where it can be: Z and the translational kinetic energy equal, sigma_gg within 0.1 %
 # (rollbench adds the kinetic stress and its dashpot is the pair's own, the engine's g m_eff)
 e0, r0 = eng[0], rb[0]
-if e0["coordination"] != r0["coordination"]:
-    failures.append(f"step 0: Z {e0['coordination']} (engine) != {r0['coordination']} (rollbench)")
-if abs(float(e0["kinetic_translational_j"]) / float(r0["kinetic_translational_j"]) - 1) > 1e-6:
-    failures.append(f"step 0: kinetic energy {e0['kinetic_translational_j']} (engine) != {r0['kinetic_translational_j']}")
-if abs(float(e0["normal_stress_g_pa"]) / float(r0["normal_stress_g_pa"]) - 1) > 1e-3:
-    failures.append(f"step 0: sigma_gg {e0['normal_stress_g_pa']} (engine) vs {r0['normal_stress_g_pa']} beyond 0.1 %")
-print(f"step 0: Z {e0['coordination']} / {r0['coordination']}, E_kin {e0['kinetic_translational_j']} / "
-      f"{r0['kinetic_translational_j']} J, sigma_gg {e0['normal_stress_g_pa']} / {r0['normal_stress_g_pa']} N/m (engine / rollbench)")
+if int(e0["step"]) != 0:  # LIGGGHTS's fix print starts at the first period
+    print(f"step 0: not in the {ENGINE} output (its first row is step {e0['step']}); the step-0 check is LAMMPS's")
+else:
+    if e0["coordination"] != r0["coordination"]:
+        failures.append(f"step 0: Z {e0['coordination']} (engine) != {r0['coordination']} (rollbench)")
+    if abs(float(e0["kinetic_translational_j"]) / float(r0["kinetic_translational_j"]) - 1) > 1e-6:
+        failures.append(f"step 0: kinetic energy {e0['kinetic_translational_j']} (engine) != {r0['kinetic_translational_j']}")
+    if abs(float(e0["normal_stress_g_pa"]) / float(r0["normal_stress_g_pa"]) - 1) > 1e-3:
+        failures.append(f"step 0: sigma_gg {e0['normal_stress_g_pa']} (engine) vs {r0['normal_stress_g_pa']} beyond 0.1 %")
+    print(f"step 0: Z {e0['coordination']} / {r0['coordination']}, E_kin {e0['kinetic_translational_j']} / "
+          f"{r0['kinetic_translational_j']} J, sigma_gg {e0['normal_stress_g_pa']} / {r0['normal_stress_g_pa']} N/m (engine / rollbench)")
 
 lines = [f"window gamma in [{WINDOW[0]}, {WINDOW[1]}], {BLOCKS} blocks; agree when |diff| <= {K} sqrt(SE_e^2 + SE_r^2)",
-         f"{'quantity':22s} {'rollbench':>22s} {'lammps (2 ranks)':>22s} {'diff':>10s} {'bound':>10s}  verdict"]
+         f"{'quantity':22s} {'rollbench':>22s} {ENGINE + ' (2 ranks)':>22s} {'diff':>10s} {'bound':>10s}  verdict"]
 for label, col in (("Z", "coordination"), ("sigma_gg (N/m)", "normal_stress_g_pa"), ("tau/P", "tau_over_p")):
     mr, sr = steady(rb, col)
     me, se = steady(eng, col)
@@ -175,7 +195,7 @@ for label, col in (("Z", "coordination"), ("sigma_gg (N/m)", "normal_stress_g_pa
     if not ok:
         failures.append(f"{label}: engine {me:.5g} +- {se:.2g}, rollbench {mr:.5g} +- {sr:.2g}: |diff| {abs(me - mr):.3g} > {bound:.3g}")
 lines.append(f"run times: rollbench {t_rb:.1f} s (1 thread; loop {res_r['timing']['wall_seconds']:.1f} s), "
-             f"lammps {t_engine:.1f} s (mpirun -np 2; loop {res_e['timing']['wall_seconds']:.1f} s), "
+             f"{ENGINE} {t_engine:.1f} s (mpirun -np 2; loop {res_e['timing']['wall_seconds']:.1f} s), "
              f"{res_e['timing']['steps']} steps, {res_e['particles']} disks")
 report = "\n".join(lines)
 print(report)
