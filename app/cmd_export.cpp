@@ -14,6 +14,7 @@
 // engine_inputs, for_engine; laws/.../traits.hpp), read through the registry.
 //
 // Units: SI (LAMMPS/LIGGGHTS `units si`); 2D: disks of unit depth (stresses N/m, areas m²).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -59,7 +60,7 @@ struct MappedLaws {
   EngineTangential tangential;
   EngineRolling rolling;
   bool has_rolling = false;
-  std::string normal_kw, tangential_kw, rolling_kw, rolling_law;
+  std::string normal_kw, tangential_kw, rolling_kw, twisting_kw, rolling_law;
   std::vector<std::string> differences;  // what the engine computes otherwise, stated in the README
 };
 
@@ -68,9 +69,18 @@ MappedLaws map_laws(const std::string& engine, const ra::ModelSpec& m, double m_
   out.normal.m_eff = m_eff;
   out.normal_kw = NormalLaws::engine_inputs_for(m.normal, engine, m.normal_params, out.normal);
   out.tangential_kw = TangentialLaws::engine_inputs_for(m.tangential, engine, m.tangential_params, out.tangential);
-  if (m.twisting != TwistingLaws::free_law())
-    cannot(engine, "twisting law '" + m.twisting + "' is not exported (twisting laws have no engine counterparts trait)",
-           "twisting 'none'", "no twisting resistance");
+  if (m.twisting != TwistingLaws::free_law()) {
+    EngineTangential tw;
+    out.twisting_kw = TwistingLaws::engine_inputs_for(m.twisting, engine, m.twisting_params, tw);
+    // LAMMPS twisting marshall takes the tangential model's stiffness, damping and friction
+    const auto differs = [](double a, double b) { return std::abs(a - b) > 1e-9 * std::max(std::abs(a), std::abs(b)); };
+    if (differs(tw.k_t, out.tangential.k_t) || differs(tw.gamma_t, out.tangential.gamma_t) || differs(tw.mu, out.tangential.mu))
+      cannot(engine,
+             "twisting law '" + m.twisting + "' with k_t = " + num(tw.k_t) + ", gamma_t = " + num(tw.gamma_t) + ", mu_t = " +
+                 num(tw.mu) + ": " + engine + " `" + out.twisting_kw + "` takes them from the tangential law (k_t = " +
+                 num(out.tangential.k_t) + ", gamma_t = " + num(out.tangential.gamma_t) + ", mu = " + num(out.tangential.mu) + ")",
+             "the same twisting law with the tangential law's k_t, gamma_t and mu", "the twisting stiffness, damping and limit");
+  }
   out.rolling_law = m.rolling;
   if (m.rolling != RollingLaws::free_law()) {
     out.rolling.k_n = out.normal.k_n;
@@ -149,6 +159,7 @@ std::string lammps_contact(const MappedLaws& L) {
   std::string a = L.normal_kw + " " + num(L.normal.k_n) + " " + num(L.normal.g) + " " + L.tangential_kw + " " +
                   num(L.tangential.k_t) + " " + num(x_gamma_t) + " " + num(L.tangential.mu);
   if (L.has_rolling) a += " " + L.rolling_kw + " " + num(L.rolling.k_r) + " " + num(L.rolling.gamma_r) + " " + num(L.rolling.mu_r);
+  if (!L.twisting_kw.empty()) a += " " + L.twisting_kw;
   return a + " damping mass_velocity limit_damping";
 }
 
@@ -351,6 +362,9 @@ void export_case(const ExportOptions& opt) {
   const double skin = c.skin * P.d_mean;
   fs::create_directories(opt.out);
   const fs::path dir(opt.out);
+  // a folder exported before: its meta first (an export is finished only when it is written again,
+  // last), then the outputs of an earlier engine run, which are not this deck's
+  for (const char* f : {kExportMetaFile, kEngineCurveFile, kEngineLogFile, "curve.csv", "result.json"}) fs::remove(dir / f);
   write_file_atomic(dir / kEngineDataFile, data_file(s, E, P.gdot));
   const std::string deck = E == "lammps" ? lammps_deck(s, c, G, P, L, skin) : liggghts_deck(s, c, G, P, L, skin);
   write_file_atomic(dir / kEngineDeckFile, deck);
@@ -378,7 +392,7 @@ void export_case(const ExportOptions& opt) {
                    {{"normal", c.model.normal + " -> " + L.normal_kw},
                     {"tangential", c.model.tangential + " -> " + L.tangential_kw},
                     {"rolling", L.has_rolling ? c.model.rolling + " -> " + L.rolling_kw : c.model.rolling + " -> (none)"},
-                    {"twisting", c.model.twisting}}},
+                    {"twisting", L.twisting_kw.empty() ? c.model.twisting + " -> (none)" : c.model.twisting + " -> " + L.twisting_kw}}},
                   {"model", ra::to_json(c.model)},
                   {"differences", diffs}};
   std::ostringstream readme;
@@ -400,6 +414,8 @@ void export_case(const ExportOptions& opt) {
          << (L.has_rolling ? "`" + L.rolling_kw + "` k_r = " + num(L.rolling.k_r) + " N/m, gamma_r = " +
                                  num(L.rolling.gamma_r) + ", mu_r = " + num(L.rolling.mu_r)
                            : std::string("no rolling resistance"))
+         << "\n- twisting `" << c.model.twisting << "` -> "
+         << (L.twisting_kw.empty() ? std::string("no twisting resistance") : "`" + L.twisting_kw + "` (the tangential law's k_t, damping, mu)")
          << "\n\nWhat differs from rollbench's run of the same case:\n\n";
   for (const auto& d : L.differences) readme << "- " << d << "\n";
   write_file_atomic(dir / "README.md", readme.str());

@@ -63,6 +63,17 @@ struct MarshallTwist {
     q.mu_t = t.mu;
     return q;
   }
+  // LAMMPS `twisting marshall` (no parameters of its own) is this law on the tangential model's
+  // k_t, damping and friction: exportable when they are the contact's slider's (`rollbench
+  // export` compares with its EngineTangential); LAMMPS takes a from its own overlap and R*
+  static constexpr std::array engine_counterparts{EngineCounterpart{"lammps", "twisting marshall"}};
+  static EngineTangential engine_inputs(const Params& q, EngineTangential e) {
+    e.k_t = q.k_t;
+    e.gamma_t = q.gamma_t;
+    e.mu = q.mu_t;
+    return e;
+  }
+  static Params for_engine(const EngineTangential& e) { return Params{e.k_t, e.gamma_t, e.mu, 0.0}; }
   // ½ k_t a², a² = R* δ
   double angular_stiffness(const ReferenceContact& c) const { return 0.5 * p.k_t * c.R_star * std::max(c.delta, 0.0); }
   Params p;
