@@ -755,6 +755,8 @@ TYPED_TEST(TorqueLaw, EngineCounterpartHasTheEnginesLimitAndStiffness) {
     GTEST_SKIP() << "twisting laws state no engine counterpart";
   } else if constexpr (L::engine_counterparts.size() == 0) {
     GTEST_SKIP() << L::info.name << " computes no engine's law";
+  } else if constexpr (!requires(const EngineRolling& r) { L::for_engine(r); }) {
+    GTEST_SKIP() << L::info.name << ": its engine law is a twisting law on the slider's inputs (no rolling limit to check)";
   } else {
     const double R = 1e-3, delta = 1e-6, k_n = 1e4, dt = 1e-6, w = 1e-3;
     const double m = 2500 * 4.0 / 3.0 * std::numbers::pi * R * R * R;
