@@ -1,6 +1,6 @@
 # The thin command-line front end. Each command lives in its own cmd_*.cpp; the work is done by
 # the module libraries it links.
-add_executable(rollbench main.cpp cmd_laws.cpp cmd_verify.cpp cmd_run.cpp cmd_sweep.cpp cmd_merge.cpp cmd_report.cpp cmd_bench.cpp
+add_executable(rollbench main.cpp cmd_laws.cpp cmd_verify.cpp cmd_run.cpp cmd_sweep.cpp cmd_merge.cpp cmd_report.cpp cmd_bench.cpp cmd_fabric.cpp
   cmd_export.cpp cmd_import.cpp)
 target_link_libraries(rollbench PRIVATE rollbench::laws rollbench_warnings CLI11::CLI11
   rollbench_verification rollbench_assemblies rollbench_sweep rollbench_benchreport)
@@ -28,6 +28,16 @@ if(BUILD_TESTING)
   add_test(NAME cli_kill_resume
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/kill_resume.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_work)
   set_tests_properties(cli_kill_resume PROPERTIES LABELS "robustness;cli" TIMEOUT 900)
+  # the micro-structure outputs of a small shear run: fabric.csv follows the solver's rows and
+  # counts, the snapshot's contact file is measured as the run's last row (app/tests/fabric_cli.sh)
+  add_test(NAME cli_fabric
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/fabric_cli.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/fabric_cli_work)
+  set_tests_properties(cli_fabric PROPERTIES LABELS "assemblies;cli;fabric" TIMEOUT 300)
+  # `rollbench verify --engine lammps|liggghts` on a small subset, physics asserted with stated
+  # tolerances (app/tests/engines.sh); SKIP (77) when lmp, liggghts or mpirun is missing
+  add_test(NAME engines_verify
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/engines.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/engines_work)
+  set_tests_properties(engines_verify PROPERTIES LABELS "engines;cli" TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
 if(BUILD_TESTING)

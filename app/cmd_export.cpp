@@ -95,7 +95,20 @@ MappedLaws map_laws(const std::string& engine, const ra::ModelSpec& m, double m_
   if (out.tangential.gamma_t > 0)
     out.differences.push_back("tangential dashpot gamma_t = " + num(out.tangential.gamma_t) +
                               " kg/s matched at the mean pair as a multiple of the normal dashpot");
-  if (engine == "liggghts" && out.has_rolling) {
+  if (engine == "liggghts" && out.has_rolling && out.rolling_kw == "rolling_friction epsd2" &&
+      std::abs(out.rolling.k_r - out.tangential.k_t) > 1e-9 * out.tangential.k_t) {
+    // LIGGGHTS epsd2 takes its rolling stiffness from kt R*²; a law that also computes epsd3
+    // (rollingStiffness c, coefficientRollingViscousDamping) is written as that instead
+    EngineRolling e3;
+    e3.k_n = out.normal.k_n;
+    e3.keyword = "rolling_friction epsd3";
+    try {
+      out.rolling_kw = RollingLaws::engine_inputs_for(m.rolling, engine, m.rolling_params, e3);
+      out.rolling = e3;
+    } catch (const ParameterError&) {
+    }
+  }
+  if (engine == "liggghts" && out.has_rolling && out.rolling_kw == "rolling_friction epsd2") {
     // LIGGGHTS epsd2: its rolling stiffness is kt R*² (the tangential stiffness), no dashpot
     if (std::abs(out.rolling.k_r - out.tangential.k_t) > 1e-9 * out.tangential.k_t)
       cannot(engine,
@@ -270,6 +283,9 @@ std::string liggghts_deck(const ra::Sample& s, const ra::CaseConfig& c, const Ge
   o << "fix m4 all property/global gammat peratomtypepair 1 " << num(L.tangential.gamma_t / L.normal.m_eff) << "\n";
   o << "fix m5 all property/global coefficientFriction peratomtypepair 1 " << num(L.tangential.mu) << "\n";
   if (L.has_rolling) o << "fix m6 all property/global coefficientRollingFriction peratomtypepair 1 " << num(L.rolling.mu_r) << "\n";
+  if (L.rolling_kw == "rolling_friction epsd" || L.rolling_kw == "rolling_friction epsd3")
+    o << "fix m7 all property/global coefficientRollingViscousDamping peratomtypepair 1 " << num(L.rolling.eta_r) << "\n";
+  if (L.rolling_kw == "rolling_friction epsd3") o << "fix m8 all property/global rollingStiffness scalar " << num(L.rolling.c) << "\n";
   const std::string model = "model " + L.normal_kw.substr(L.normal_kw.find(' ') + 1) + " " + L.tangential_kw +
                             (L.has_rolling ? " " + L.rolling_kw : "");
   o << "pair_style gran " << model << " tangential_damping " << (L.tangential.gamma_t > 0 ? "on" : "off") << " limitForce on\n";

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   rollbench::app::add_merge_command(app);
   rollbench::app::add_report_command(app);
   rollbench::app::add_bench_command(app);
+  rollbench::app::add_fabric_command(app);
   rollbench::app::add_export_command(app);
   rollbench::app::add_import_command(app);
   try {

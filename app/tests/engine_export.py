@@ -94,9 +94,16 @@ if ENGINE == "lammps":  # the refusals depend on the case, not on the engine run
             failures.append(f"a refused export left a finished-looking {d}/rollbench_export.json")
 
 else:
-    refused("epsd's stiffness other than epsd2's", [RB, "export", "--engine", "liggghts", "--case",
-            variant("c.json", lambda c: c["case"]["model"]["rolling_params"].update(c=3)), "--out", "x5"], WORK,
-            ["epsd2", "kt", "nearest equivalent", "c = k_t/(k_n mu_r^2) = 28.57"])
+    # epsd with another stiffness than epsd2's kt R*^2 is written as epsd3 (rollingStiffness c)
+    run([RB, "export", "--engine", "liggghts", "--case",
+         variant("c.json", lambda c: c["case"]["model"]["rolling_params"].update(c=3, eta_r=0.2)), "--out", "x5"], WORK)
+    deck5 = (WORK / "x5" / "in.rollbench").read_text()
+    for needle in ("rolling_friction epsd3", "rollingStiffness scalar 3", "coefficientRollingViscousDamping peratomtypepair 1 0.2"):
+        if needle not in deck5:
+            failures.append(f"epsd with c = 3, eta_r = 0.2: the LIGGGHTS deck lacks '{needle}'")
+    refused("a parameter no LIGGGHTS epsd holds", [RB, "export", "--engine", "liggghts", "--case",
+            variant("f.json", lambda c: c["case"]["model"]["rolling_params"].update(f=0.5)), "--out", "x7"], WORK,
+            ["'f' = 0.5", "rolling_friction epsd2", "nearest", "f = 0"])
     refused("rolling law without a LIGGGHTS counterpart", [RB, "export", "--engine", "liggghts", "--case",
             variant("m5.json", lambda c: c["case"]["model"].update(rolling="luding_spring", rolling_params={})),
             "--out", "x6"], WORK, ["luding_spring", "no liggghts counterpart", "rolling_friction epsd2", "epsd"])

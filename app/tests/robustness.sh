@@ -267,6 +267,37 @@ row merge_no_shards 6-message cli "shards" "-" "$RB merge --preset tiny --out m2
 row report_out_is_a_file 2-write 2 "--out 'afile'|folder" "-" "$RB report --preset tiny --no-battery --out afile"
 row verify_unknown_protocol 6-message cli "no_such|hysteresis" "-" "$RB verify --law luding_spring --protocol no_such --out v1"
 row verify_out_is_a_file 2-write 2 "afile" "-" "$RB verify --law luding_spring --protocol hysteresis --out afile"
+# verify --params: a user's parameter file (docs/battery.md §F)
+printf '%s\n' '{"law": "epsd", "params": {"mu_r": 0.05, "eta_r": 0.3}, "radius": 0.002, "density": 2650, "k_n": 5e4}' >up_good.json
+printf '%s\n' '{"law": "epsd", "mu": -0.2}' >up_mu.json
+printf '%s\n' '{"law": "epsd", "params": {"mu_r": -1}}' >up_mur.json
+printf '%s\n' '{"law": "epsd", "radius": 0.002, "density": 2650, "k_n": 5e4, "dt": 1e-4}' >up_dt.json
+printf '%s\n' '{"law": "epsd", "densty": 2650}' >up_key.json
+printf '%s\n' '{"law": "epsd"' >up_trunc.json
+row verify_params_runs 6-message 0 "effective mu_r = M_max/(a F_n) = 0.05|params.json" "-" "$RB verify --params up_good.json --protocol ball_stop --out vp_good && test -s vp_good/params.json"
+row verify_params_mu 3-number cli "up_mu.json|'mu' = -0.2|> 0" "vp_mu/verdicts.json" "$RB verify --params up_mu.json --out vp_mu"
+row verify_params_law_range 3-number cli "up_mur.json|mu_r|-1|[0, inf)" "vp_mur/verdicts.json" "$RB verify --params up_mur.json --out vp_mur"
+row verify_params_dt 3-number cli "'dt' = 0.0001|t_c/10" "vp_dt/verdicts.json" "$RB verify --params up_dt.json --out vp_dt"
+row verify_params_unknown_key 5-key cli "'densty'|unknown key|density" "vp_key/verdicts.json" "$RB verify --params up_key.json --out vp_key"
+row verify_params_truncated 4-reader cli "up_trunc.json|not a JSON document" "vp_tr/verdicts.json" "$RB verify --params up_trunc.json --out vp_tr"
+row verify_params_missing 6-message cli "no_such.json|cannot open" "-" "$RB verify --params no_such.json --out vp_no"
+row verify_params_with_law 6-message cli "--params|--law" "-" "$RB verify --params up_good.json --law epsd --out vp_both"
+# fabric: a snapshot's contact file (docs/fabric.md §2)
+printf '%s\n' 'ITEM: TIMESTEP' 5 'ITEM: ROLLBENCH CONTACTS dim particles volume shear_axis' '2 2 1 1' \
+  'ITEM: NUMBER OF ENTRIES' 1 \
+  'ITEM: ENTRIES id_i id_j nx ny nz lx ly lz fn ftx fty ftz mobilisation sliding rolling_mobilisation' \
+  '0 1 1 0 0 1 0 0 1 0 0 0 0 0 nan' >good.contacts
+sed 's/^1$/2/' good.contacts >short.contacts
+sed 's/^0 1 1 0 0 1 0 0 1 /0 1 1 0 0 1 0 0 x /' good.contacts >badnum.contacts
+sed 's/^2 2 1 1$/2 2 -1 1/' good.contacts >badvol.contacts
+row fabric_runs 6-message 0 "coordination|rattler_fraction" "-" "$RB fabric good.contacts"
+row fabric_missing 6-message cli "no_such.dump|does not exist" "-" "$RB fabric no_such.dump"
+row fabric_no_contacts_file 6-message cli "afile|.contacts" "-" "$RB fabric afile"
+row fabric_frame 3-number cli "--frame '3'|0..0" "-" "$RB fabric good.contacts --frame 3"
+row fabric_count 4-reader cli "short.contacts|line 9|truncated" "-" "$RB fabric short.contacts"
+row fabric_number 4-reader cli "badnum.contacts|line 8|15 numbers" "-" "$RB fabric badnum.contacts"
+row fabric_volume 3-number cli "volume = -1|> 0" "-" "$RB fabric badvol.contacts"
+row fabric_csv_disk_full 2-write 2 "fab.csv|cannot write" "fab.csv" "$FULL $RB fabric good.contacts --csv fab.csv"
 row bench_pairs_text 3-number cli "--pairs|x" "-" "$RB bench --pairs x --out b1"
 row laws_unknown_kind 6-message cli "no_kind:epsd|rolling:epsd" "-" "$RB laws no_kind:epsd"
 

@@ -328,17 +328,36 @@ struct Catalogue<std::variant<Laws...>> {
                       L::engine_counterparts;
                       { L::engine_inputs(q, io) } -> std::same_as<Inputs>;
                     }) {
-        for (const EngineCounterpart& c : L::engine_counterparts)
-          if (c.engine == engine) keyword = c.keyword;
-        if (keyword.empty()) return;
+        // the law's counterparts in this engine in their order (or the one io.keyword names, for
+        // inputs that carry a keyword): the first whose round trip holds
         const typename L::Params q = params_from_map<typename L::Params>(name, params);
-        io = L::engine_inputs(q, io);
-        const auto back = params_to_map(L::for_engine(io));
-        for (const auto& [k, v] : params_to_map(q)) {
-          const double w = back.at(k);
-          if (std::abs(v - w) > 1e-9 * std::max(std::abs(v), std::abs(w))) {
-            mismatch += (mismatch.empty() ? "" : ", ") + ("'" + k + "' = " + format_number(v));
-            nearest += (nearest.empty() ? "" : ", ") + (k + " = " + format_number(w));
+        const Inputs context = io;
+        for (const EngineCounterpart& c : L::engine_counterparts) {
+          if (c.engine != engine) continue;
+          if constexpr (requires { io.keyword; })
+            if (!context.keyword.empty() && context.keyword != c.keyword) continue;
+          Inputs trial = context;
+          if constexpr (requires { trial.keyword; }) trial.keyword = c.keyword;
+          trial = L::engine_inputs(q, trial);
+          const auto back = params_to_map(L::for_engine(trial));
+          std::string m, n;
+          for (const auto& [k, v] : params_to_map(q)) {
+            const double w = back.at(k);
+            if (std::abs(v - w) > 1e-9 * std::max(std::abs(v), std::abs(w))) {
+              m += (m.empty() ? "" : ", ") + ("'" + k + "' = " + format_number(v));
+              n += (n.empty() ? "" : ", ") + (k + " = " + format_number(w));
+            }
+          }
+          if (m.empty()) {
+            keyword = c.keyword;
+            io = trial;
+            mismatch.clear();
+            return;
+          }
+          if (keyword.empty()) {  // the first counterpart's mismatch is the one reported
+            keyword = c.keyword;
+            mismatch = m;
+            nearest = n;
           }
         }
       }
