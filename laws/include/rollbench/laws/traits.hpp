@@ -174,6 +174,7 @@ struct EngineRolling {
   std::string_view keyword = {};  // which of the law's engine_counterparts (empty: the first)
   double eta_r = 0;  // the engine's rolling viscous damping ratio (LIGGGHTS coefficientRollingViscousDamping), −
   double c = 2.25;   // the engine's stiffness prefactor k_r = c k_n μ_r² R*² (LIGGGHTS property rollingStiffness), −
+  double gamma_r = 0;  // its rolling dashpot as a pseudo-force coefficient (LAMMPS gamma_roll), N·s/m
 };
 // An established engine's twisting law in the common terms of its input (LAMMPS pair granular
 // `twisting sds k_tw γ_tw μ_tw`: M = −k_tw θ_tw − γ_tw ω_rel·n, |M| ≤ μ_tw |F_n|; `twisting
@@ -186,6 +187,27 @@ struct EngineTwisting {
   double k_t = 0, gamma_t = 0, mu_t = 0;  // the tangential model's stiffness N/m, dashpot kg/s, friction −
   std::string_view keyword = {};  // which of the law's engine_counterparts (empty: the first)
 };
+// The engines' linear normal law, F_n = k_n δ + g m_eff dδ/dt (LAMMPS `hooke k_n g damping
+// mass_velocity`, LIGGGHTS `model hooke/stiffness` kn, gamman): a damping proportional to the pair's
+// reduced mass, matched at the reference pair of reduced mass m_eff (`rollbench export`).
+struct EngineNormal {
+  double k_n = 0;    // N/m
+  double g = 0;      // mass-proportional damping, 1/s
+  double m_eff = 0;  // reduced mass of the pair the damping is matched at, kg (the context)
+};
+// The engines' tangential spring–dashpot–Coulomb slider (LAMMPS `tangential linear_history`,
+// LIGGGHTS `tangential history`): one friction coefficient.
+struct EngineTangential {
+  double k_t = 0;      // N/m
+  double gamma_t = 0;  // tangential dashpot at the reference pair, kg/s
+  double mu = 0;       // Coulomb coefficient, −
+};
+// Export of a case (`rollbench export`): a law with engine counterparts also states the engine's
+// inputs for its parameters, the inverse of for_engine:
+//   static Inputs engine_inputs(const Params&, Inputs context);  // context: the contact fields
+//   (k_n of EngineRolling, m_eff of EngineNormal) filled in, the law's fields returned;
+// the registry checks for_engine(engine_inputs(p)) == p, so a parameter the engine cannot hold is
+// an error naming it and the nearest value the engine can express (registry `engine_inputs_for`).
 // An engine law that a rollbench law computes (the same torque for the same motion, up to what
 // the law's header says differs): the race compares the engine with this law, set up by the
 // law's `for_engine`.
@@ -232,8 +254,9 @@ template <class Law>
 concept RollingLawTraits = TorqueLawTraits<Law> && requires(const Law& law, const PairPoint& p, const PairMotion& m) {
   { law.loop_form(p, m) } -> std::same_as<LoopForm>;
   requires std::same_as<typename std::remove_cvref_t<decltype(Law::engine_counterparts)>::value_type, EngineCounterpart>;
-  requires Law::engine_counterparts.size() == 0 || requires(const EngineRolling& e) {
+  requires Law::engine_counterparts.size() == 0 || requires(const EngineRolling& e, const typename Law::Params& p) {
     { Law::for_engine(e) } -> std::same_as<typename Law::Params>;
+    { Law::engine_inputs(p, e) } -> std::same_as<EngineRolling>;
   };
 };
 

@@ -44,6 +44,10 @@ struct ConstantDirectionalTorque {
   // radii and, on a wall, |F_n| from the elastic force k_n (R − r); μ_r = coefficientRollingFriction.
   static constexpr std::array engine_counterparts{EngineCounterpart{"liggghts", "rolling_friction cdt"}};
   static Params for_engine(const EngineRolling& e) { return {e.mu_r}; }
+  static EngineRolling engine_inputs(const Params& q, EngineRolling e) {  // the inverse (`rollbench export`)
+    e.mu_r = q.mu_r;
+    return e;
+  }
   static constexpr Expectation expected{Objectivity::always, false, Response::constant_torque, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::total;
   static Params with_strength(const StrengthTarget& t) { return {t.mu_r}; }  // lever R*

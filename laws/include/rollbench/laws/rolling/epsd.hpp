@@ -87,6 +87,15 @@ struct Epsd {
     }
     return q;
   }
+  // the inverse (`rollbench export`), for each of the three LIGGGHTS laws (e.keyword)
+  static EngineRolling engine_inputs(const Params& q, EngineRolling e) {
+    e.mu_r = q.mu_r;
+    e.k_r = q.c * e.k_n * q.mu_r * q.mu_r;  // epsd2: its stiffness kt R*² must be this
+    e.c = q.c;                               // epsd3: rollingStiffness (epsd: its fixed 2.25)
+    e.eta_r = q.eta_r;                       // epsd, epsd3: coefficientRollingViscousDamping
+    e.gamma_r = 0.0;
+    return e;
+  }
   static constexpr Expectation expected{Objectivity::always, true, Response::elastic_plastic, Passivity::always};
   static constexpr LimitForce limit_force = LimitForce::total;
   // M_m = μ_r R* |F_n|: μ_r = t.mu_r. The stiffness is the source's own, k_r = c k_n μ_r² R*²
