@@ -1,7 +1,7 @@
 # The thin command-line front end. Each command lives in its own cmd_*.cpp; the work is done by
 # the module libraries it links.
 add_executable(rollbench main.cpp cmd_laws.cpp cmd_verify.cpp cmd_run.cpp cmd_sweep.cpp cmd_merge.cpp cmd_report.cpp cmd_bench.cpp cmd_fabric.cpp
-  cmd_export.cpp cmd_import.cpp)
+  cmd_export.cpp cmd_import.cpp cmd_biaxial.cpp)
 target_link_libraries(rollbench PRIVATE rollbench::laws rollbench_warnings CLI11::CLI11
   rollbench_verification rollbench_assemblies rollbench_sweep rollbench_benchreport)
 # `rollbench report` shows the committed decisive results (results/seed000/) of this source tree

@@ -20,6 +20,7 @@ void add_bench_command(CLI::App& app);   // cmd_bench.cpp   (benchmarks/)
 void add_fabric_command(CLI::App& app);  // cmd_fabric.cpp  (assemblies/: micro-structure of a saved state)
 void add_export_command(CLI::App& app);  // cmd_export.cpp  (an assembly case as a LAMMPS/LIGGGHTS deck)
 void add_import_command(CLI::App& app);  // cmd_import.cpp  (the engine's outputs as rollbench's curve and result)
+void add_biaxial_command(CLI::App& app); // cmd_biaxial.cpp (assemblies/: seed 001's biaxial test and its alpha sweep)
 
 // A case file as `rollbench run --case` reads it (cmd_run.cpp): the document, the validated case
 // and the sample it names (loaded, read from LAMMPS data, or prepared and saved).

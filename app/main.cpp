@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   rollbench::app::add_fabric_command(app);
   rollbench::app::add_export_command(app);
   rollbench::app::add_import_command(app);
+  rollbench::app::add_biaxial_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -15,11 +15,14 @@ std::string num(double v) { return format_number(v); }
 }
 }  // namespace
 
-std::string to_string(Boundary b) { return b == Boundary::lees_edwards ? "lees_edwards" : "walls"; }
+std::string to_string(Boundary b) {
+  return b == Boundary::lees_edwards ? "lees_edwards" : (b == Boundary::walls ? "walls" : "box");
+}
 Boundary boundary_from_string(const std::string& s) {
   if (s == "lees_edwards") return Boundary::lees_edwards;
   if (s == "walls") return Boundary::walls;
-  throw InputError("boundary '" + s + "' is unknown; valid: lees_edwards, walls");
+  if (s == "box") return Boundary::box;
+  throw InputError("boundary '" + s + "' is unknown; valid: lees_edwards, walls, box");
 }
 std::string to_string(Control c) { return c == Control::stress_servo ? "stress_servo" : "constant_volume"; }
 Control control_from_string(const std::string& s) {
@@ -52,7 +55,8 @@ const std::vector<FieldSpec<PrepConfig>>& PrepConfig::fields() {
       field("r_min", &C::r_min, "m", 0, kInf, "smallest radius (radii uniform in [r_min, r_max])", true),
       field("r_max", &C::r_max, "m", 0, kInf, "largest radius", true),
       field("density", &C::density, "kg/m^3", 0, kInf, "particle density", true),
-      text_field("boundary", &C::boundary, "lees_edwards | walls (prepared between the two flat walls)"),
+      text_field("boundary", &C::boundary,
+                 "lees_edwards | walls (prepared between the two flat walls) | box (2D: four frictionless walls, biaxial)"),
       field("aspect", &C::aspect, "-", 0, kInf, "box edge ratios x, y, z (2D uses x, y)", true),
       field("insertion_volume_fraction", &C::insertion_volume_fraction, "-", 0, 1,
             "solid fraction of the random insertion; 0: 0.25 (3D) / 0.40 (2D)", false, true),
@@ -129,6 +133,8 @@ void PrepConfig::check(std::string_view what_v) const {
       bad(w, "target_volume_fraction", target_volume_fraction,
           "reachable range (" + num(ins) + ", " + num(dense) + ") (insertion fraction, densest packing)");
   }
+  if (boundary == Boundary::box && dim != 2)
+    throw InputError(w + ": 'boundary' = box (the biaxial sample) is 2D only; allowed with 'dim' = 2, here " + std::to_string(dim));
   (void)model.make();  // unknown law or parameter: ParameterError naming it
 }
 
@@ -137,6 +143,9 @@ void CaseConfig::validate() const { validate_fields(*this, "case config"); }
 void CaseConfig::check(std::string_view what_v) const {
   const std::string w(what_v);
   const bool has_rate = shear_rate > 0, has_I = inertial_number > 0;
+  if (boundary == Boundary::box)
+    throw InputError(w + ": 'boundary' = box is the biaxial test's sample (rollbench biaxial); a sheared case allows "
+                         "lees_edwards or walls");
   if (has_rate == has_I)
     throw InputError(w + ": exactly one of 'shear_rate' (= " + num(shear_rate) + ") and 'inertial_number' (= " +
                      num(inertial_number) + ") must be > 0");

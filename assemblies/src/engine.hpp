@@ -60,14 +60,14 @@ struct Accum {
   // Σ k_n d_a⁴/|d|², N·m² (measure steps only): a stretch by sf changes each overlap by
   // Δδ = −(sf − 1) d_a²/|d|, and a spring of tangent stiffness k_n takes ½ k_n Δδ² beyond F_n Δδ
   double remap_stiffness[3]{};
-  double wall_force[2][3]{};  // force of the particles on the bottom/top wall, N
+  double wall_force[4][3]{};  // force of the particles on each wall (Engine::wall_axis), N
   double n_contacts = 0, n_sliding = 0, n_rolling = 0, n_wall_contacts = 0;
   void add(const Accum& o) {
     for (int c = 0; c < 4; ++c) { diss[c] += o.diss[c]; stored[c] += o.stored[c]; }
     ext_power += o.ext_power;
     for (int c = 0; c < 9; ++c) stress[c] += o.stress[c];
     for (int c = 0; c < 3; ++c) stress_elastic_normal[c] += o.stress_elastic_normal[c], remap_stiffness[c] += o.remap_stiffness[c];
-    for (int w = 0; w < 2; ++w)
+    for (int w = 0; w < 4; ++w)
       for (int c = 0; c < 3; ++c) wall_force[w][c] += o.wall_force[w][c];
     n_contacts += o.n_contacts; n_sliding += o.n_sliding; n_rolling += o.n_rolling;
     n_wall_contacts += o.n_wall_contacts;
@@ -102,11 +102,15 @@ class Engine {
   std::vector<Vec3> x0;  // positions at the last rebuild
 
   // --- box and boundary motion
+  // Walls (R = ∞ bodies, the same contact code): wall wl lies on axis wall_axis(wl), at lo (wl
+  // even) or lo + L (wl odd): 0, 1 bottom and top along g (walls, box); 2, 3 the low and high x
+  // walls (box only). Every other axis is periodic.
   double lo[3]{}, L[3]{};
   double lees_offset = 0;    // x shift of the image above the top (LE), m, in [0, L_x)
   double shear_rate = 0;     // γ̇ of the imposed flow, 1/s
-  double wall_vx[2]{};       // bottom, top wall velocity along x (walls)
-  double wall_vg_top = 0;    // top wall velocity along g (servo), m/s
+  Vec3 wall_vel[4]{};        // wall velocities, m/s (the normal component moves the wall)
+  // the walls' contact model: the pair model unless the case gives the walls their own parameters
+  Model wall_model[4]{};
   double time = 0, strain = 0;
   std::int64_t step_count = 0;
   // affine deformation since the last rebuild (for the skin criterion)
@@ -117,13 +121,13 @@ class Engine {
   std::vector<State> hist;
   std::vector<std::uint8_t> touch;
   std::vector<std::int32_t> inc_start, inc;  // incidence CSR: 2k (as i) or 2k+1 (as j), ascending k
-  std::vector<State> wall_hist[2];
-  std::vector<std::uint8_t> wall_touch[2];
+  std::vector<State> wall_hist[4];
+  std::vector<std::uint8_t> wall_touch[4];
   // walls: particles within R + skin of a wall at the last rebuild (the only ones that can touch
   // one before the next; see needs_rebuild), and the walls' positions along g then
   std::vector<std::uint8_t> wall_near;
   std::vector<std::int32_t> wall_near_list;  // the same, ascending
-  double wall_g_build[2]{};
+  double wall_build[4]{};  // wall planes at the last rebuild
   double r_cut = 0;  // 2 R_max + skin
   std::int64_t rebuilds = 0;
   // per-pair force slots (threads > 1)
@@ -142,6 +146,14 @@ class Engine {
 
   std::size_t n() const { return R.size(); }
   bool lees() const { return setup.boundary == Boundary::lees_edwards; }
+  int n_walls() const { return setup.boundary == Boundary::lees_edwards ? 0 : (setup.boundary == Boundary::walls ? 2 : 4); }
+  static constexpr int wall_axis(int wl) { return wl < 2 ? G : 0; }
+  double wall_plane(int wl) const { const int a = wall_axis(wl); return wl % 2 == 0 ? lo[a] : lo[a] + L[a]; }
+  // whether axis a is periodic (LE: every axis, g through the Lees–Edwards images)
+  bool periodic(int a) const {
+    if (lees()) return true;
+    return a != G && !(setup.boundary == Boundary::box && a == 0);
+  }
   double volume() const {
     double V = 1;
     for (int a = 0; a < DIM; ++a) V *= L[a];
@@ -169,8 +181,11 @@ class Engine {
     lo[0] = s.lo.x; lo[1] = s.lo.y; lo[2] = s.lo.z;
     L[0] = s.hi.x - s.lo.x; L[1] = s.hi.y - s.lo.y; L[2] = s.hi.z - s.lo.z;
     if (DIM == 2) { lo[2] = 0; L[2] = 1; }
-    wall_hist[0].assign(N, State{}); wall_hist[1].assign(N, State{});
-    wall_touch[0].assign(N, 0); wall_touch[1].assign(N, 0);
+    for (int wl = 0; wl < 4; ++wl) {
+      wall_hist[wl].assign(wl < n_walls() ? N : 0, State{});
+      wall_touch[wl].assign(wl < n_walls() ? N : 0, 0);
+      wall_model[wl] = model;
+    }
     double rmax = *std::max_element(R.begin(), R.end());
     r_cut = 2 * rmax + setup.skin;
   }
@@ -189,7 +204,7 @@ class Engine {
       comp(d, G) -= s * L[G];
       d.x -= s * lees_offset;
     }
-    d.x -= L[0] * std::nearbyint(d.x / L[0]);
+    if (periodic(0)) d.x -= L[0] * std::nearbyint(d.x / L[0]);
     if (DIM == 3) d.y -= L[1] * std::nearbyint(d.y / L[1]);
     return d;
   }
@@ -221,7 +236,7 @@ class Engine {
           v[p].x += V;
         }
       }
-      q.x -= L[0] * std::floor((q.x - lo[0]) / L[0]);
+      if (periodic(0)) q.x -= L[0] * std::floor((q.x - lo[0]) / L[0]);
       if (DIM == 3) q.y -= L[1] * std::floor((q.y - lo[1]) / L[1]);
     }
     ext_work += dke;
@@ -242,14 +257,12 @@ class Engine {
     double cs[3] = {1, 1, 1};
     for (int a = 0; a < DIM; ++a) {
       nc[a] = std::max(1, static_cast<int>(std::floor(L[a] / r_cut)));
-      const bool periodic = a != G || lees();
-      if (periodic && nc[a] < 3) nc[a] = 1;
+      if (periodic(a) && nc[a] < 3) nc[a] = 1;
       cs[a] = L[a] / nc[a];
     }
     if (lees() && nc[G] == 1) nc[0] = 1, cs[0] = L[0];
     for (int a = 0; a < DIM; ++a) {
-      const bool periodic = a != G || lees();
-      if (periodic && L[a] < 2 * r_cut)
+      if (periodic(a) && L[a] < 2 * r_cut)
         throw InputError("box edge " + std::to_string(L[a]) + " m along axis " + std::to_string(a) +
                          " is shorter than twice the neighbour cutoff " + std::to_string(r_cut) +
                          " m: too few particles for a periodic box");
@@ -280,7 +293,7 @@ class Engine {
       permute(R, perm, td); permute(m, perm, td); permute(inv_m, perm, td);
       permute(I, perm, td); permute(inv_I, perm, td); permute(rho, perm, td);
       permute(id, perm, ti);
-      for (int wl = 0; wl < 2; ++wl) { permute(wall_hist[wl], perm, ts); permute(wall_touch[wl], perm, tb); }
+      for (int wl = 0; wl < n_walls(); ++wl) { permute(wall_hist[wl], perm, ts); permute(wall_touch[wl], perm, tb); }
     }
     std::vector<std::int32_t> new_of_old(N);
     for (std::size_t k = 0; k < N; ++k) new_of_old[perm[k]] = static_cast<std::int32_t>(k);
@@ -313,8 +326,10 @@ class Engine {
           const int cx = nc[0] == 1 ? 0 : std::clamp(static_cast<int>(std::floor((xs - lo[0]) / cs[0])), 0, nc[0] - 1);
           const int other = DIM == 3 ? 1 : 2;  // the periodic axis besides x (3D: y)
           const int co = DIM == 3 ? c1 : 0;
+          const bool px = periodic(0);
           for (int dox = -1; dox <= 1; ++dox) {
             if (nc[0] == 1 && dox != 0) continue;
+            if (!px && (cx + dox < 0 || cx + dox >= nc[0])) continue;
             const int ix = (cx + dox + nc[0]) % nc[0];
             for (int doo = -1; doo <= 1; ++doo) {
               if ((DIM == 2 || nc[other] == 1) && doo != 0) continue;
@@ -378,11 +393,14 @@ class Engine {
     if (!lees()) {
       wall_near.assign(N, 0);
       wall_near_list.clear();
-      wall_g_build[0] = lo[G];
-      wall_g_build[1] = lo[G] + L[G];
+      for (int wl = 0; wl < n_walls(); ++wl) wall_build[wl] = wall_plane(wl);
       for (std::size_t p = 0; p < N; ++p) {
-        const double g = comp(x[p], G), reach = R[p] + skin;
-        const bool near = g - wall_g_build[0] < reach || wall_g_build[1] - g < reach || wall_touch[0][p] || wall_touch[1][p];
+        const double reach = R[p] + skin;
+        bool near = false;
+        for (int wl = 0; wl < n_walls(); ++wl) {
+          const double q = comp(x[p], wall_axis(wl));
+          near = near || (wl % 2 == 0 ? q - wall_build[wl] : wall_build[wl] - q) < reach || wall_touch[wl][p];
+        }
         wall_near[p] = near ? 1 : 0;
         if (near) wall_near_list.push_back(static_cast<std::int32_t>(p));
       }
@@ -469,7 +487,8 @@ class Engine {
   // Pass 1. Member loads by index (an aggregate copy of a particle's Vec3 would not vectorise).
   void separations(std::size_t w0, int nw, Chunk& __restrict b) const {
     const bool le = lees();
-    const double Lx = L[0], Ly = L[1], Lg = L[G], iLx = 1.0 / L[0], iLy = 1.0 / L[1], off = lees_offset;
+    // a non-periodic x (box) takes no image: iLx = 0 makes the image shift exactly 0
+    const double Lx = L[0], Ly = L[1], Lg = L[G], iLx = periodic(0) ? 1.0 / L[0] : 0.0, iLy = 1.0 / L[1], off = lees_offset;
     const std::int32_t* __restrict ppi = pi.data() + w0;
     const std::int32_t* __restrict ppj = pj.data() + w0;
     const Vec3* __restrict px = x.data();
@@ -638,24 +657,34 @@ class Engine {
     acc = a;
   }
 
-  // Wall contacts of particle p (walls boundary): the wall is a Body with R = m = I = ∞.
+  // The wall wl as a body for particle p: its plane point below p, its inward normal, its velocity.
+  struct WallBody { Vec3 pw, nw, vw; };
+  WallBody wall_body(int wl, std::size_t p) const {
+    const int a = wall_axis(wl);
+    WallBody b{x[p], Vec3{}, wall_vel[wl]};
+    comp(b.nw, a) = wl % 2 == 0 ? 1.0 : -1.0;
+    comp(b.pw, a) = wall_plane(wl);
+    return b;
+  }
+  // gap between particle p's centre and wall wl (≥ R: not touching)
+  double wall_gap(int wl, std::size_t p) const {
+    const double q = comp(x[p], wall_axis(wl));
+    return wl % 2 == 0 ? q - wall_plane(wl) : wall_plane(wl) - q;
+  }
+
+  // Wall contacts of particle p (walls, box): the wall is a Body with R = m = I = ∞, evaluated
+  // by its wall model (the pair model unless the case gives the walls their own parameters).
   template <bool Measure>
   [[gnu::flatten]] void wall_contacts(std::size_t p, Accum& acc) {
     constexpr double inf = std::numeric_limits<double>::infinity();
-    for (int wl = 0; wl < 2; ++wl) {
-      const double gw = wl == 0 ? lo[G] : lo[G] + L[G];
-      const double gap = wl == 0 ? comp(x[p], G) - gw : gw - comp(x[p], G);
+    for (int wl = 0; wl < n_walls(); ++wl) {
+      const double gap = wall_gap(wl, p);
       if (gap >= R[p] && !wall_touch[wl][p]) continue;
-      Vec3 nw{}, pw{}, vw{};
-      comp(nw, G) = wl == 0 ? 1.0 : -1.0;
-      pw = x[p];
-      comp(pw, G) = gw;
-      vw.x = wall_vx[wl];
-      if (wl == 1) comp(vw, G) = wall_vg_top;
+      const auto [pw, nw, vw] = wall_body(wl, p);
       Body bi{x[p], v[p], w[p], R[p], m[p], I[p]};
       Body bw{pw, vw, Vec3{}, inf, inf, inf};
       if (gap >= R[p]) {  // erased at separation, its spring energy released (see pair_block)
-        release_wall(model, wl, p, bi, bw, pw, nw, acc);
+        release_wall(wall_model[wl], wl, p, bi, bw, pw, nw, acc);
         wall_hist[wl][p] = State{};
         wall_touch[wl][p] = 0;
         continue;
@@ -663,7 +692,7 @@ class Engine {
       wall_touch[wl][p] = 1;
       const ContactGeometry geo = sphere_wall_geometry(bi, pw, nw);
       const ContactKinematics kin = make_kinematics(geo, bi, bw, setup.dt);
-      const ContactOutput out = model.evaluate(kin, wall_hist[wl][p]);
+      const ContactOutput out = wall_model[wl].evaluate(kin, wall_hist[wl][p]);
       const Vec3 F = out.force_i;
       f[p] += F;
       t[p] += out.torque_i;
@@ -713,8 +742,8 @@ class Engine {
     out.n_particles = n();
     out.volume = volume();
     out.shear_axis_g = G;
-    const auto record = [&](std::int64_t id_i, std::int64_t id_j, const ContactKinematics& kin, const Vec3& branch,
-                            const ContactOutput& o) {
+    const auto record = [&](const Model& mdl, std::int64_t id_i, std::int64_t id_j, const ContactKinematics& kin,
+                            const Vec3& branch, const ContactOutput& o) {
       ContactRecord c;
       c.id_i = id_i;
       c.id_j = id_j;
@@ -722,7 +751,7 @@ class Engine {
       c.branch = branch;
       c.f_n = o.normal.f;
       c.f_t = o.tangential.f;
-      const double limit = model.tangential.static_limit(o.normal);
+      const double limit = mdl.tangential.static_limit(o.normal);
       c.friction_mobilisation = limit > 0 ? norm(o.tangential.f) / limit : 0.0;
       c.sliding = o.tangential.slipping;
       const double mmax = o.rolling.max_torque;
@@ -744,26 +773,20 @@ class Engine {
       ContactGeometry geo = sphere_sphere_geometry(bi, bj);
       const ContactKinematics kin = make_kinematics(geo, bi, bj, setup.dt);
       State h = hist[k];
-      record(id[i], id[j], kin, d, model.evaluate(kin, h));
+      record(model, id[i], id[j], kin, d, model.evaluate(kin, h));
     }
     if (!lees()) {
       constexpr double inf = std::numeric_limits<double>::infinity();
-      for (int wl = 0; wl < 2; ++wl)
+      for (int wl = 0; wl < n_walls(); ++wl)
         for (const std::int32_t p : wall_near_list) {
-          const double gw = wl == 0 ? lo[G] : lo[G] + L[G];
-          const double gap = wl == 0 ? comp(x[p], G) - gw : gw - comp(x[p], G);
-          if (gap >= R[p]) continue;
-          Vec3 nw{}, pw = x[p], vw{};
-          comp(nw, G) = wl == 0 ? 1.0 : -1.0;
-          comp(pw, G) = gw;
-          vw.x = wall_vx[wl];
-          if (wl == 1) comp(vw, G) = wall_vg_top;
+          if (wall_gap(wl, p) >= R[p]) continue;
+          const auto [pw, nw, vw] = wall_body(wl, p);
           const Body bi{x[p], v[p], w[p], R[p], m[p], I[p]};
           const Body bw{pw, vw, Vec3{}, inf, inf, inf};
           const ContactGeometry geo = sphere_wall_geometry(bi, pw, nw);
           const ContactKinematics kin = make_kinematics(geo, bi, bw, setup.dt);
           State h = wall_hist[wl][p];
-          record(id[p], -1 - wl, kin, kin.a_i * nw, model.evaluate(kin, h));
+          record(wall_model[wl], id[p], -1 - wl, kin, kin.a_i * nw, wall_model[wl].evaluate(kin, h));
         }
     }
     return out;
@@ -948,7 +971,8 @@ class Engine {
     if (!lees()) {
       // a particle not near a wall at the rebuild was ≥ R + skin from it: it can touch only after
       // it and the wall have closed the skin between them (the wall moves with the servo)
-      const double shift = std::max(std::abs(lo[G] - wall_g_build[0]), std::abs(lo[G] + L[G] - wall_g_build[1]));
+      double shift = 0;
+      for (int wl = 0; wl < n_walls(); ++wl) shift = std::max(shift, std::abs(wall_plane(wl) - wall_build[wl]));
       rb = rb || std::sqrt(max_u2) + shift >= 0.95 * setup.skin;
     }
     return rb;
@@ -968,7 +992,13 @@ class Engine {
       lees_offset += shear_rate * L[G] * dt;
       lees_offset -= L[0] * std::floor(lees_offset / L[0]);
     } else {
-      L[G] += wall_vg_top * dt;
+      // the walls move along their axes (bottom/low first: lo moves, L takes the difference)
+      for (int wl = 0; wl < n_walls(); wl += 2) {
+        const int a = wall_axis(wl);
+        const double v_lo = comp(wall_vel[wl], a), v_hi = comp(wall_vel[wl + 1], a);
+        if (v_lo != 0.0) lo[a] += v_lo * dt;
+        L[a] += (v_hi - v_lo) * dt;
+      }
     }
     strain += dstrain;
     if (bad) return false;

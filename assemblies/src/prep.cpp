@@ -65,10 +65,16 @@ Sample insert_particles(const PrepConfig& cfg) {
     bool ok = false;
     for (int attempt = 0; attempt < 20000 && !ok; ++attempt) {
       Vec3 q{uniform01(rng) * L[0], uniform01(rng) * L[1], dim == 3 ? uniform01(rng) * L[2] : 0.0};
-      if (cfg.boundary == Boundary::walls) {
-        const double lg = L[G] - 2 * r[p];
-        if (lg <= 0) break;
-        detail::comp(q, G) = r[p] + uniform01(rng) * lg;
+      if (cfg.boundary != Boundary::lees_edwards) {  // inside the walls
+        for (int a : {G, 0}) {
+          if (a == 0 && cfg.boundary != Boundary::box) continue;
+          const double la = L[a] - 2 * r[p];
+          if (la <= 0)
+            throw InputError("prep config: the box edge " + format_number(L[a]) + " m along axis " + std::to_string(a) +
+                             " is narrower than a particle's diameter " + format_number(2 * r[p]) +
+                             " m; raise 'n' or that axis's 'aspect'");
+          detail::comp(q, a) = r[p] + uniform01(rng) * la;
+        }
       }
       ok = true;
       const int c0 = cidx(q, 0), c1 = cidx(q, 1), c2 = dim == 3 ? cidx(q, 2) : 0;
@@ -80,7 +86,8 @@ Sample insert_particles(const PrepConfig& cfg) {
             for (std::size_t o : grid[(static_cast<std::size_t>(a2) * nc[1] + a1) * nc[0] + a0]) {
               Vec3 d = q - s.x[o];
               for (int a = 0; a < dim; ++a) {
-                if (cfg.boundary == Boundary::walls && a == G) continue;
+                if (cfg.boundary != Boundary::lees_edwards && a == G) continue;
+                if (cfg.boundary == Boundary::box && a == 0) continue;
                 detail::comp(d, a) -= L[a] * std::nearbyint(detail::comp(d, a) / L[a]);
               }
               if (norm2(d) < (r[p] + r[o]) * (r[p] + r[o])) { ok = false; break; }
@@ -105,8 +112,10 @@ Sample insert_particles(const PrepConfig& cfg) {
   return s;
 }
 
+// wall_model: the walls' contacts (box: frictionless, the biaxial test's walls; otherwise the pair model)
 template <int DIM, class Model>
-Sample compress(const Model& model, Sample s, const PrepConfig& cfg, const std::function<void(const PrepProgress&)>& progress) {
+Sample compress(const Model& model, const Model& wall_model, Sample s, const PrepConfig& cfg,
+                const std::function<void(const PrepProgress&)>& progress) {
   using namespace detail;
   const TimeStepInfo ts = time_step_for(model, DIM, cfg.r_min, 0.5 * (cfg.r_min + cfg.r_max), cfg.density, cfg.density,
                                         cfg.pressure, cfg.dt_factor);
@@ -115,6 +124,7 @@ Sample compress(const Model& model, Sample s, const PrepConfig& cfg, const std::
   e.model = model;
   e.setup = {DIM, cfg.boundary, ts.dt_default, 0.1 * d_mean, cfg.threads};
   e.load(s);
+  for (auto& wm : e.wall_model) wm = wall_model;
   double m_mean = 0;
   for (double q : e.m) m_mean += q;
   m_mean /= static_cast<double>(e.n());
@@ -226,12 +236,18 @@ Sample prepare_sample(const PrepConfig& cfg, const std::function<void(const Prep
   Sample s = insert_particles(cfg);
   // only the normal law varies: the preparation model is normal + Coulomb slider, no rolling or twisting
   const auto& tang = std::get<TangentialSpringDashpotSlider>(mc.tangential);
+  // the biaxial box's walls are frictionless (seed 001); the shear cell's walls have the preparation friction
+  ModelSpec wall_spec = spec;
+  if (cfg.boundary == Boundary::box) wall_spec.tangential_params["mu_s"] = wall_spec.tangential_params["mu_d"] = 0.0;
+  const ModelChoice wall_mc = wall_spec.make();
+  const auto& wall_tang = std::get<TangentialSpringDashpotSlider>(wall_mc.tangential);
   return std::visit(
       [&](const auto& normal) {
         using N = std::decay_t<decltype(normal)>;
         using M = ContactModel<N, TangentialSpringDashpotSlider, NoRolling, NoTwisting>;
         const M m{normal, tang, NoRolling{}, NoTwisting{}};
-        return cfg.dim == 2 ? compress<2>(m, s, cfg, progress) : compress<3>(m, s, cfg, progress);
+        const M mw{normal, wall_tang, NoRolling{}, NoTwisting{}};
+        return cfg.dim == 2 ? compress<2>(m, mw, s, cfg, progress) : compress<3>(m, mw, s, cfg, progress);
       },
       mc.normal);
 }

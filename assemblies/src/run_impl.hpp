@@ -85,7 +85,7 @@ struct RunState {
   std::vector<FabricCurveRow> fabric;  // one per row when the case asks for them (fabric_curves)
 };
 
-// Checkpoint format 06: "RBCKPT06", the case key, the state (put/put_vec above), "END", then
+// Checkpoint format 07: "RBCKPT07", the case key, the state (put/put_vec above), "END", then
 // the FNV-1a 64 checksum (util/checksum.hpp) of every byte before it. A checkpoint is read only
 // when its checksum matches and its contents are consistent with the case's sample (lengths N,
 // pair indices < N, finite positions, velocities and ledger); otherwise it is an InputError
@@ -93,18 +93,18 @@ struct RunState {
 template <int DIM, class Model>
 void write_checkpoint(const Engine<DIM, Model>& e, const RunState& rs, const std::string& key, const std::string& path) {
   std::ostringstream o(std::ios::binary);
-  o.write("RBCKPT06", 8);
+  o.write("RBCKPT07", 8);
   put_str(o, key);
   put(o, e.step_count); put(o, e.time); put(o, e.strain); put(o, e.lees_offset); put(o, e.shear_rate);
-  put(o, e.wall_vx); put(o, e.wall_vg_top); put(o, e.lo); put(o, e.L);
+  put(o, e.wall_vel); put(o, e.lo); put(o, e.L);
   put(o, e.strain_since_build); put(o, e.stretch_since_build); put(o, e.rebuilds); put(o, e.r_cut);
   put(o, e.diss_total); put(o, e.ext_work); put(o, e.remap_work); put(o, e.contact_steps); put(o, e.pair_steps); put(o, e.last);
   put_vec(o, e.x); put_vec(o, e.v); put_vec(o, e.w); put_vec(o, e.f); put_vec(o, e.t);
   put_vec(o, e.R); put_vec(o, e.m); put_vec(o, e.inv_m); put_vec(o, e.I); put_vec(o, e.inv_I); put_vec(o, e.rho);
   put_vec(o, e.id); put_vec(o, e.x0);
   put_vec(o, e.pi); put_vec(o, e.pj); put_vec(o, e.hist); put_vec(o, e.touch); put_vec(o, e.inc_start); put_vec(o, e.inc);
-  for (int w = 0; w < 2; ++w) { put_vec(o, e.wall_hist[w]); put_vec(o, e.wall_touch[w]); }
-  put_vec(o, e.wall_near); put_vec(o, e.wall_near_list); put(o, e.wall_g_build);
+  for (int w = 0; w < 4; ++w) { put_vec(o, e.wall_hist[w]); put_vec(o, e.wall_touch[w]); }
+  put_vec(o, e.wall_near); put_vec(o, e.wall_near_list); put(o, e.wall_build);
   put(o, rs.E0); put(o, rs.V0); put(o, rs.servo_integral); put(o, rs.contact_sum); put(o, rs.contact_samples);
   put_vec(o, rs.rows);
   put_vec(o, rs.fabric);
@@ -143,17 +143,22 @@ std::string checkpoint_inconsistency(const Engine<DIM, Model>& e, const RunState
       return "the incidence offsets are not ascending within [0, " + std::to_string(e.inc.size()) + "] at particle " + std::to_string(k);
   for (const auto q : e.inc)
     if (q < 0 || static_cast<std::size_t>(q) >= 2 * P) return "an incidence entry " + std::to_string(q) + " is not below 2 P = " + std::to_string(2 * P);
-  for (int w = 0; w < 2; ++w)
-    if (e.wall_hist[w].size() != N || e.wall_touch[w].size() != N)
-      return "the wall contact arrays have lengths " + std::to_string(e.wall_hist[w].size()) + " and " +
-             std::to_string(e.wall_touch[w].size()) + ", not N = " + std::to_string(N);
+  for (int w = 0; w < 4; ++w) {
+    const std::size_t want = w < e.n_walls() ? N : 0;
+    if (e.wall_hist[w].size() != want || e.wall_touch[w].size() != want)
+      return "the contact arrays of wall " + std::to_string(w) + " have lengths " + std::to_string(e.wall_hist[w].size()) +
+             " and " + std::to_string(e.wall_touch[w].size()) + ", not " + std::to_string(want);
+  }
   for (const auto q : e.wall_near_list)
     if (q < 0 || static_cast<std::size_t>(q) >= N) return "a wall-neighbour index " + std::to_string(q) + " is not below N";
   for (std::size_t p = 0; p < N; ++p)
     if (!is_finite(e.x[p]) || !is_finite(e.v[p]) || !is_finite(e.w[p]) || !is_finite(e.x0[p]) || !(e.R[p] > 0) ||
         !(e.m[p] > 0) || !(e.I[p] > 0) || !std::isfinite(e.R[p] + e.m[p] + e.I[p] + e.inv_m[p] + e.inv_I[p]))
       return "particle index " + std::to_string(p) + " has a non-finite or non-positive position, velocity, radius, mass or inertia";
-  const double scalars[] = {e.time, e.strain, e.lees_offset, e.shear_rate, e.wall_vx[0], e.wall_vx[1], e.wall_vg_top,
+  bool walls_finite = true;
+  for (const Vec3& wv : e.wall_vel) walls_finite = walls_finite && is_finite(wv);
+  if (!walls_finite) return "a wall velocity is not finite";
+  const double scalars[] = {e.time, e.strain, e.lees_offset, e.shear_rate,
                             e.lo[0], e.lo[1], e.lo[2], e.L[0], e.L[1], e.strain_since_build, e.stretch_since_build, e.r_cut,
                             e.diss_total[0], e.diss_total[1], e.diss_total[2], e.diss_total[3], e.ext_work, e.remap_work,
                             rs.E0, rs.V0, rs.servo_integral, rs.contact_sum};
@@ -175,9 +180,9 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
   all << file.rdbuf();
   std::string bytes = all.str();
   if (bytes.size() < 8 || bytes.compare(0, 6, "RBCKPT") != 0) throw InputError("'" + path + "' is not a rollbench checkpoint");
-  if (bytes.compare(0, 8, "RBCKPT06") != 0)
+  if (bytes.compare(0, 8, "RBCKPT07") != 0)
     throw InputError("checkpoint '" + path + "' has format " + bytes.substr(6, 2) +
-                     "; this rollbench reads format 06 only: delete the file to run the case from its start");
+                     "; this rollbench reads format 07 only: delete the file to run the case from its start");
   std::uint64_t stored = 0;
   if (bytes.size() < 8 + 8 + 3 + sizeof stored) throw InputError("checkpoint '" + path + "' is truncated (" + std::to_string(bytes.size()) + " bytes)");
   std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
@@ -196,15 +201,15 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
     if (k != key)
       throw InputError("checkpoint '" + path + "' belongs to another case (" + k + "), not to this one (" + key + ")");
     get(in, e.step_count); get(in, e.time); get(in, e.strain); get(in, e.lees_offset); get(in, e.shear_rate);
-    get(in, e.wall_vx); get(in, e.wall_vg_top); get(in, e.lo); get(in, e.L);
+    get(in, e.wall_vel); get(in, e.lo); get(in, e.L);
     get(in, e.strain_since_build); get(in, e.stretch_since_build); get(in, e.rebuilds); get(in, e.r_cut);
     get(in, e.diss_total); get(in, e.ext_work); get(in, e.remap_work); get(in, e.contact_steps); get(in, e.pair_steps); get(in, e.last);
     get_vec(in, e.x); get_vec(in, e.v); get_vec(in, e.w); get_vec(in, e.f); get_vec(in, e.t);
     get_vec(in, e.R); get_vec(in, e.m); get_vec(in, e.inv_m); get_vec(in, e.I); get_vec(in, e.inv_I); get_vec(in, e.rho);
     get_vec(in, e.id); get_vec(in, e.x0);
     get_vec(in, e.pi); get_vec(in, e.pj); get_vec(in, e.hist); get_vec(in, e.touch); get_vec(in, e.inc_start); get_vec(in, e.inc);
-    for (int w = 0; w < 2; ++w) { get_vec(in, e.wall_hist[w]); get_vec(in, e.wall_touch[w]); }
-    get_vec(in, e.wall_near); get_vec(in, e.wall_near_list); get(in, e.wall_g_build);
+    for (int w = 0; w < 4; ++w) { get_vec(in, e.wall_hist[w]); get_vec(in, e.wall_touch[w]); }
+    get_vec(in, e.wall_near); get_vec(in, e.wall_near_list); get(in, e.wall_build);
     get(in, rs.E0); get(in, rs.V0); get(in, rs.servo_integral); get(in, rs.contact_sum); get(in, rs.contact_samples);
     get_vec(in, rs.rows);
     get_vec(in, rs.fabric);
@@ -259,6 +264,7 @@ void append_snapshot(const Engine<DIM, Model>& e, const std::string& path) {
     else o << e.lo[2] << " " << e.lo[2] + e.L[2] << " 0\n";
   } else {
     if (DIM == 3) o << "ITEM: BOX BOUNDS pp pp ff\n";
+    else if (e.setup.boundary == Boundary::box) o << "ITEM: BOX BOUNDS ff ff pp\n";  // the biaxial box
     else o << "ITEM: BOX BOUNDS pp ff pp\n";
     for (int a = 0; a < 3; ++a) {
       if (DIM == 2 && a == 2) o << "-0.5 0.5\n";
@@ -422,8 +428,8 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
     e.shear_rate = gdot;
     for (std::size_t p = 0; p < e.n(); ++p) e.v[p].x += e.flow_vx(e.x[p]);
     if (!e.lees()) {
-      e.wall_vx[0] = -0.5 * gdot * e.L[G];
-      e.wall_vx[1] = 0.5 * gdot * e.L[G];
+      e.wall_vel[0].x = -0.5 * gdot * e.L[G];
+      e.wall_vel[1].x = 0.5 * gdot * e.L[G];
     }
     e.start();
     // The ledger starts from the state after the first force evaluation: what that evaluation
@@ -457,7 +463,7 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
   // the hold phase: the shear stops (walls and LE images at rest), the servo goes on
   auto stop_shear = [&] {
     e.shear_rate = 0;
-    e.wall_vx[0] = e.wall_vx[1] = 0;
+    e.wall_vel[0].x = e.wall_vel[1].x = 0;
   };
   if (e.step_count >= shear_steps && hold_steps) stop_shear();  // resumed inside the hold
   while (e.step_count < total_steps) {
@@ -481,11 +487,11 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
     }
     if (servo_step && !e.lees()) {
       const double A = DIM == 3 ? e.L[0] * e.L[1] : e.L[0];
-      e.wall_vg_top = e.L[G] * servo.rate_pi(comp(Vec3{e.last.wall_force[1][0], e.last.wall_force[1][1], e.last.wall_force[1][2]}, G) / A,
+      comp(e.wall_vel[1], G) = e.L[G] * servo.rate_pi(comp(Vec3{e.last.wall_force[1][0], e.last.wall_force[1][1], e.last.wall_force[1][2]}, G) / A,
                                              servo_every * dt);
       rs.servo_integral = servo.integral;
     }
-    if (!e.lees()) e.shear_rate = (e.wall_vx[1] - e.wall_vx[0]) / e.L[G];
+    if (!e.lees()) e.shear_rate = (e.wall_vel[1].x - e.wall_vel[0].x) / e.L[G];
     if (out) {
       rs.rows.push_back(make_row(e, rs, d_mean, rho_mean, v_solid, servo_on ? P0 : 0.0));
       if (cfg.fabric_curves) rs.fabric.push_back(fabric_curve_row(e));

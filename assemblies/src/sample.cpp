@@ -95,7 +95,7 @@ void Sample::validate(double overlap_tolerance) const {
             Vec3 d = x[p] - x[q];
             // minimum image on periodic axes (walls: g is not periodic; LE images are checked
             // with zero offset, as the sample is written before any shear)
-            d.x -= Lb[0] * std::nearbyint(d.x / Lb[0]);
+            if (boundary != Boundary::box) d.x -= Lb[0] * std::nearbyint(d.x / Lb[0]);
             if (dim == 3 || boundary == Boundary::lees_edwards) d.y -= Lb[1] * std::nearbyint(d.y / Lb[1]);
             if (dim == 3 && (boundary == Boundary::lees_edwards || G != 2)) d.z -= Lb[2] * std::nearbyint(d.z / Lb[2]);
             const double ov = radius[p] + radius[q] - norm(d);
@@ -106,11 +106,13 @@ void Sample::validate(double overlap_tolerance) const {
           }
         }
   }
-  if (boundary == Boundary::walls) {
+  if (boundary != Boundary::lees_edwards) {
     const double glo = G == 1 ? lo.y : lo.z, ghi = G == 1 ? hi.y : hi.z;
+    const bool box = boundary == Boundary::box;  // also walls normal to x
     for (std::size_t p = 0; p < N; ++p) {
       const double g = G == 1 ? x[p].y : x[p].z;
-      const double ov = std::max(radius[p] - (g - glo), radius[p] - (ghi - g));
+      double ov = std::max(radius[p] - (g - glo), radius[p] - (ghi - g));
+      if (box) ov = std::max({ov, radius[p] - (x[p].x - lo.x), radius[p] - (hi.x - x[p].x)});
       if (ov > tol)
         throw InputError("sample: particle id " + std::to_string(id[p]) + " overlaps a wall by " + num(ov) +
                          " m, more than the tolerance " + num(tol) + " m");
@@ -190,7 +192,7 @@ Sample Sample::load(const std::string& path) {
   }
   std::size_t n = 0;
   header_line(in, path, "dim", "2|3", s.dim);
-  header_line(in, path, "boundary", "lees_edwards|walls", b);
+  header_line(in, path, "boundary", "lees_edwards|walls|box", b);
   s.boundary = boundary_from_string(b);
   header_line(in, path, "lo", "x y z", s.lo.x, s.lo.y, s.lo.z);
   header_line(in, path, "hi", "x y z", s.hi.x, s.hi.y, s.hi.z);
@@ -434,23 +436,6 @@ const std::vector<FieldSpec<CurveRow>>& CurveRow::fields() {
   return f;
 }
 
-void write_curve_csv(const std::vector<CurveRow>& rows, const std::string& path) {
-  const auto fmt = [](double v) {
-    char b[40];
-    std::snprintf(b, sizeof b, "%.10g", v);
-    return std::string(b);
-  };
-  std::string o;
-  const auto line = [&o](const std::vector<std::string>& cells) {
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      if (k) o += ',';
-      o += cells[k];
-    }
-    o += '\n';
-  };
-  line(field_names<CurveRow>());
-  for (const auto& r : rows) line(csv_cells(r, fmt));
-  write_file_atomic(path, o);
-}
+void write_curve_csv(const std::vector<CurveRow>& rows, const std::string& path) { write_file_atomic(path, csv_table(rows)); }
 
 }  // namespace rollbench::assemblies

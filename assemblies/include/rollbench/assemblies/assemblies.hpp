@@ -46,15 +46,17 @@ struct FieldSpec;
 
 // (a) periodic in every axis, Lees–Edwards images across g (the default);
 // (b) wall-driven shear cell: periodic in x (and y in 3D), flat rigid walls (R = ∞ bodies, the
-//     same contact code) normal to g at the bottom and top, moving at ∓V/2 and ±V/2 along x.
-enum class Boundary { lees_edwards, walls };
+//     same contact code) normal to g at the bottom and top, moving at ∓V/2 and ±V/2 along x;
+// (c) box (2D, the biaxial test, biaxial.hpp): walls normal to g (the platens) and to x (the
+//     lateral walls), nothing periodic.
+enum class Boundary { lees_edwards, walls, box };
 
 // Normal stress control on g: servo on the box height (LE) or the top wall (walls), or the
 // volume held constant.
 enum class Control { stress_servo, constant_volume };
 
 std::string to_string(Boundary b);
-Boundary boundary_from_string(const std::string& s);  // "lees_edwards" | "walls"
+Boundary boundary_from_string(const std::string& s);  // "lees_edwards" | "walls" | "box"
 std::string to_string(Control c);
 Control control_from_string(const std::string& s);    // "stress_servo" | "constant_volume"
 

@@ -34,7 +34,8 @@
 
 namespace rollbench::assemblies {
 
-// One contact at one instant. id_j < 0 is a wall (−1 bottom, −2 top).
+// One contact at one instant. id_j < 0 is a wall (−1 bottom, −2 top; the biaxial box: −3 the low-x
+// and −4 the high-x lateral wall).
 struct ContactRecord {
   std::int64_t id_i = 0, id_j = 0;
   Vec3 n;       // unit normal, j → i

@@ -23,6 +23,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <nlohmann/json.hpp>
@@ -261,6 +262,28 @@ std::vector<std::string> csv_cells(const T& r, Format fmt) {
         f.member);
   }
   return out;
+}
+
+// Rows as CSV text: the header field_names<T>(), then one line of csv_cells per row, numbers
+// with 10 significant digits.
+template <class T>
+std::string csv_table(const std::vector<T>& rows) {
+  const auto fmt = [](double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.10g", v);
+    return std::string(b);
+  };
+  std::string o;
+  const auto line = [&o](const std::vector<std::string>& cells) {
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      if (k) o += ',';
+      o += cells[k];
+    }
+    o += '\n';
+  };
+  line(field_names<T>());
+  for (const auto& r : rows) line(csv_cells(r, fmt));
+  return o;
 }
 
 ModelSpec model_spec_from_json(const nlohmann::json& j, const std::string& what);
