@@ -2,7 +2,7 @@
 # files, snapshots, checkpoints. The sweep and report layer lives in assemblies/sweep.
 add_library(rollbench_assemblies STATIC
   src/api.cpp src/json_config.cpp src/sample.cpp src/prep.cpp src/run_case.cpp src/run_case_2d.cpp src/run_case_3d.cpp
-  src/run_case_2d_fast.cpp src/run_case_3d_fast.cpp src/fabric.cpp)
+  src/run_case_2d_fast.cpp src/run_case_3d_fast.cpp src/fabric.cpp src/biaxial_analysis.cpp)
 target_include_directories(rollbench_assemblies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rollbench_assemblies PUBLIC rollbench::laws OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
   PRIVATE rollbench_warnings)

@@ -32,3 +32,9 @@ add_executable(fabric_tests fabric_tests.cpp)
 target_link_libraries(fabric_tests PRIVATE rollbench_assemblies rollbench_warnings GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(fabric_tests PROPERTIES LABELS "assemblies;fabric" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+# The biaxial-test measures and the shear-band finder on closed-form curves and constructed
+# displacement fields (biaxial_analysis.hpp, docs/biaxial.md).
+add_executable(biaxial_tests biaxial_tests.cpp)
+target_link_libraries(biaxial_tests PRIVATE rollbench_assemblies rollbench_warnings GTest::gtest_main)
+gtest_discover_tests(biaxial_tests PROPERTIES LABELS "assemblies;biaxial" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
