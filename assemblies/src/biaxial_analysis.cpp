@@ -177,24 +177,52 @@ BiaxialSummary summarise_biaxial(const std::vector<BiaxialPoint>& c, const Biaxi
     s.poisson_ratio_se = s.poisson_fit.slope_se;
   }
 
-  // dilation: the steepest full window of width dilation_window in ε1
+  // dilation: the steepest full window of width dilation_window in ε1. The windows' slopes from
+  // prefix sums of the centred γ and ε_v (O(1) each, so long curves stay cheap); the steepest
+  // window is then refitted directly (fit_line) for the reported slope and its standard error.
   {
+    std::vector<double> g(n), v(n);
+    double gm = 0, vm = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      g[i] = c[i].eps1 - c[i].eps3;
+      v[i] = c[i].eps1 + c[i].eps3;
+      gm += g[i];
+      vm += v[i];
+    }
+    gm /= static_cast<double>(n);
+    vm /= static_cast<double>(n);
+    std::vector<double> S1(n + 1, 0.0), Sv(n + 1, 0.0), S11(n + 1, 0.0), S1v(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = g[i] - gm, b = v[i] - vm;
+      S1[i + 1] = S1[i] + a;
+      Sv[i + 1] = Sv[i] + b;
+      S11[i + 1] = S11[i] + a * a;
+      S1v[i + 1] = S1v[i] + a * b;
+    }
     bool any = false;
-    std::size_t hi = 0;
+    double best = 0;
+    std::size_t best_lo = 0, best_hi = 0, hi = 0;
     for (std::size_t lo = 0; lo < n && c[lo].eps1 + o.dilation_window <= e_end; ++lo) {
       hi = std::max(hi, lo);
       while (hi < n && c[hi].eps1 <= c[lo].eps1 + o.dilation_window) ++hi;
       if (hi - lo < o.min_fit_points) continue;
-      const LinearFit f = dilation_window_fit(c, lo, hi);
-      if (!any || -f.slope > -s.dilation_fit.slope) {
-        s.dilation_fit = f;
-        s.eps1_at_dilation = 0.5 * (c[lo].eps1 + c[hi - 1].eps1);
+      const double m = static_cast<double>(hi - lo);
+      const double sx = S1[hi] - S1[lo], sv = Sv[hi] - Sv[lo];
+      const double sxx = (S11[hi] - S11[lo]) - sx * sx / m, sxv = (S1v[hi] - S1v[lo]) - sx * sv / m;
+      if (!(sxx > 0)) continue;
+      const double minus_slope = -sxv / sxx;
+      if (!any || minus_slope > best) {
+        best = minus_slope;
+        best_lo = lo;
+        best_hi = hi;
         any = true;
       }
     }
     if (!any)
       fail("option dilation_window = " + num(o.dilation_window) + ": no window of that width in eps1 in [" + num(e0) +
            ", " + num(e_end) + "] holds min_fit_points = " + std::to_string(o.min_fit_points) + " rows");
+    s.dilation_fit = dilation_window_fit(c, best_lo, best_hi);
+    s.eps1_at_dilation = 0.5 * (c[best_lo].eps1 + c[best_hi - 1].eps1);
     dilation_angle(s.dilation_fit, "steepest", s.dilation_deg, s.dilation_se_deg);
 
     std::size_t lo = 0, hi2 = 0;

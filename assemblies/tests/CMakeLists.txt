@@ -37,4 +37,9 @@ gtest_discover_tests(fabric_tests PROPERTIES LABELS "assemblies;fabric" TIMEOUT 
 # displacement fields (biaxial_analysis.hpp, docs/biaxial.md).
 add_executable(biaxial_tests biaxial_tests.cpp)
 target_link_libraries(biaxial_tests PRIVATE rollbench_assemblies rollbench_warnings GTest::gtest_main)
-gtest_discover_tests(biaxial_tests PROPERTIES LABELS "assemblies;biaxial" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(biaxial_tests TEST_LIST biaxial_test_names PROPERTIES TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+# gtest_discover_tests (CMake 3.25) splits a list-valued property ("assemblies;biaxial" becomes the
+# label assemblies and a property named biaxial), so the two labels are set after discovery.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/biaxial_labels.cmake
+  "set_tests_properties(\${biaxial_test_names} PROPERTIES LABELS \"assemblies;biaxial\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/biaxial_labels.cmake)
