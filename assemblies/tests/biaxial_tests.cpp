@@ -147,6 +147,29 @@ TEST(BiaxialCurve, NoisyCurveGivesSlopesWithinTheirStandardErrors) {
   EXPECT_LT(s.dilation_se_deg, 0.01);
 }
 
+TEST(BiaxialCurve, SteepestAndAtPeakDilationDifferWhenTheRateRisesAfterThePeak) {
+  // ε3 piecewise linear in ε1 (continuous): −ν up to 0.01, then a dilation rate sin ψ_a = 0.1 up
+  // to 0.06, then sin ψ_b = 0.3: dε3/dε1 = r = −(1 + s)/(1 − s) for −dε_v/dγ = s. The peak
+  // deviator (0.04) has its 1 % window [0.035, 0.045] inside the first dilating stretch, the
+  // steepest windows lie after 0.06: ψ at peak = asin 0.1, steepest = asin 0.3, both exact for
+  // straight stretches (tolerance 1e-6 degrees, rounding).
+  const Curve cv;
+  auto rows = cv.rows();
+  const auto r_of = [](double s) { return -(1 + s) / (1 - s); };
+  for (auto& row : rows) {
+    const double e = row.eps1;
+    double e3 = -cv.nu * std::min(e, 0.01);
+    if (e > 0.01) e3 += r_of(0.1) * (std::min(e, 0.06) - 0.01);
+    if (e > 0.06) e3 += r_of(0.3) * (e - 0.06);
+    row.eps3 = e3;
+  }
+  const BiaxialSummary s = summarise_biaxial(rows);
+  EXPECT_NEAR(s.dilation_deg, std::asin(0.3) / kDeg, 1e-6);
+  EXPECT_GE(s.eps1_at_dilation, 0.06 + 0.005 - 1e-9);
+  EXPECT_NEAR(s.dilation_at_peak_deg, std::asin(0.1) / kDeg, 1e-6);
+  EXPECT_NEAR(s.poisson_ratio, cv.nu, 1e-9);
+}
+
 TEST(BiaxialCurve, FitLineOfAnExactLineHasZeroStandardError) {
   const LinearFit f = fit_line({0, 1, 2, 3}, {1, 3, 5, 7}, "test");
   EXPECT_DOUBLE_EQ(f.slope, 2.0);
@@ -359,6 +382,22 @@ TEST(ShearBand, NoisyBandIsStillFound) {
   // displacement noise of sd 0.003 m = 0.022 D50 per component: strain noise of the order of the
   // background strain; thickness within 15 %
   check_band({55.0, 12.0, Jump::tanh_profile, 0.3}, 0.003, 0.15, 4);
+}
+
+TEST(ShearBand, OfTwoConjugateBandsTheStrongerIsFound) {
+  // 55° (peak strain 0.02 above the background 0.005) crossed at the centre by a 125° band of
+  // 0.7 of its strength (no background of its own), both 10 D50 wide. The crossing is not
+  // symmetric about the first band's normal (they meet at 70°) and pulls the fit: over 20
+  // samples the error was 0.47–0.50°, hence the 1° tolerance is the requirement, not slack.
+  auto f = lattice(10);
+  const double w = 10 * kD50 / (2 * std::acosh(std::sqrt(2.0)));
+  const auto through_centre = [](double deg) { return -3.0 * std::sin(deg * kDeg) + 6.0 * std::cos(deg * kDeg); };
+  add_band(f, 55, through_centre(55), 0.02 * 4 * w, w, 0.01, Jump::tanh_profile);
+  add_band(f, 125, through_centre(125), 0.7 * 0.02 * 4 * w, w, 0.0, Jump::tanh_profile);
+  const ShearBand sb = find_shear_band(f, kBox);
+  EXPECT_TRUE(sb.distinct);
+  EXPECT_LT(angle_diff(sb.orientation_deg, 55.0), 1.0) << "found " << sb.orientation_deg;
+  EXPECT_NEAR(sb.thickness_d50 / (expected_fwhm(w, 3 * kD50, Jump::tanh_profile) / kD50), 1.0, 0.10);
 }
 
 TEST(ShearBand, HomogeneousPureShearHasNoBand) {
