@@ -701,10 +701,13 @@ ShearBand find_shear_band(const std::vector<ParticleStrain>& strains, double d50
   sb.background_outside = pr.background_outside;
   sb.localisation_index = index_of(pr);
   sb.distinct = sb.localisation_index >= o.min_localisation_index;
-  sb.thickness_d50 = half_width(pr, bin, sb.thickness_resolved) / d50;
-  // the centre line and the profile in the caller's (uncentred) coordinates: p_abs = p + X0·n
+  double left = 0, right = 0;
+  half_crossings(pr, bin, left, right, sb.thickness_resolved);
+  sb.thickness_d50 = (right - left) / d50;
+  // the centre line (midway between the half-maximum crossings; the peak bin if one is missing)
+  // and the profile in the caller's (uncentred) coordinates: p_abs = p + X0·n
   const double shift = -x0 * std::sin(theta_deg / kDeg) + y0 * std::cos(theta_deg / kDeg);
-  sb.centre = pr.bins[pr.k_peak].p + shift;
+  sb.centre = (sb.thickness_resolved ? 0.5 * (left + right) : pr.bins[pr.k_peak].p) + shift;
   sb.profile = pr.bins;
   for (auto& b : sb.profile) b.p += shift;
   return sb;

@@ -357,8 +357,9 @@ void check_band(const BandCase& bc, double noise_u, double thickness_tol, std::u
   EXPECT_NEAR(sb.orientation_acute_deg, acute, 1.0);
   // thickness within the stated relative tolerance of the analytically smoothed profile's FWHM
   EXPECT_NEAR(sb.thickness_d50 / expected, 1.0, thickness_tol) << "thickness " << sb.thickness_d50;
-  // the centre line within 1 D50 of the constructed one
-  EXPECT_NEAR(sb.centre, c, kD50);
+  // the centre line (midway between the half-maximum crossings) within 0.2 D50 of the constructed
+  // one, 1 D50 with noise (30 samples: at most 0.07 D50 clean, 0.56 D50 with this noise)
+  EXPECT_NEAR(sb.centre, c, (noise_u > 0 ? 1.0 : 0.2) * kD50);
   // background e/2 = 0.005 and peak 0.005 + 0.02 · (J' ∗ K)(0)/J'(0) (≤ 0.025): the index is
   // near (0.02)/(0.03) = 0.67; above 0.5 in every case here
   EXPECT_NEAR(sb.background_shear, 0.005, noise_u > 0 ? 0.003 : 5e-4);

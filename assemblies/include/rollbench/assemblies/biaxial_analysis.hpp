@@ -153,9 +153,9 @@ struct ShearBand {
   double orientation_deg = 0;
   double orientation_acute_deg = 0;
   double orientation_coarse_deg = 0;
-  double orientation_se_deg = 0;    // the fit's formal standard error (a lower bound: neighbouring strains are correlated)
+  double orientation_se_deg = 0;    // the fit's formal standard error (a lower bound: neighbouring strains are correlated); 0 if not refined
   bool refined = false;             // the Gaussian fit converged and was used
-  double centre = 0;                // the band's centre line X·n = centre, m
+  double centre = 0;                // the band's centre line X·n = centre (midway between the half-maximum crossings), m
   // Thickness: width of the binned profile (3-bin smoothed) where it exceeds half its peak
   // above the background, in D50. thickness_resolved false: the half level is not crossed on
   // one side within the sample (the value is then a lower bound).
