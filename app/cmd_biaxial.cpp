@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -19,6 +20,7 @@
 
 #include "commands.hpp"
 #include "rollbench/assemblies/biaxial.hpp"
+#include "rollbench/assemblies/biaxial_analysis.hpp"
 #include "rollbench/assemblies/fields.hpp"
 #include "rollbench/assemblies/json_config.hpp"
 #include "rollbench/util/atomic_file.hpp"
@@ -72,9 +74,10 @@ json preset(const std::string& name) {
             {"prep_friction", 0.0},
             {"seed", 1}};
   json test{{"sigma3", 1e6},
-            {"inertial_number", paper ? 2.5e-4 : 1e-3},
+            {"inertial_number", 2.5e-4},
             {"strain_end", paper ? 0.15 : 0.08},
-            {"output_interval", paper ? 0.0005 : 0.001},
+            {"output_interval", 0.0002},  // fine enough for the initial slopes (E, ν over ε1 < 1e-3)
+            {"dt_factor", 0.05},          // Δt = t_c/20: 2.2x below the stability estimate of these contacts
             {"model", seed001_model(0.1)},
             {"wall_model", seed001_wall_model()},
             {"snapshot_interval", paper ? 0.01 : 0.02},
@@ -85,7 +88,7 @@ json preset(const std::string& name) {
 
 struct Options {
   std::string preset = "quick", config, out = "biaxial_out", alphas;
-  int packings = 0, jobs = 1, threads = 0;
+  int packings = 0, jobs = 1, threads = 0, packing = -1;
   double sigma3 = 0, mu = 0, inertial_number = 0;
   bool quiet = false;
 };
@@ -135,29 +138,199 @@ std::string utc_now() {
   return b;
 }
 
-// Peak and end of the curve (the full analysis: biaxial_analysis.hpp).
-json summary(const ra::BiaxialResult& r) {
-  json s = json::object();
-  if (r.rows.empty()) return s;
-  std::size_t k = 0;
-  for (std::size_t q = 0; q < r.rows.size(); ++q)
-    if (r.rows[q].stress_ratio > r.rows[k].stress_ratio) k = q;
-  const auto& p = r.rows[k];
-  s["peak_stress_ratio"] = p.stress_ratio;
-  s["peak_friction_angle_deg"] = std::asin(std::clamp(p.stress_ratio, -1.0, 1.0)) * 180.0 / M_PI;
-  s["eps1_at_peak"] = p.eps1;
-  s["deviator_at_peak"] = p.deviator;
-  const auto& e = r.rows.back();
-  s["end_eps1"] = e.eps1;
-  s["end_eps_v"] = e.eps_v;
-  s["end_stress_ratio"] = e.stress_ratio;
-  double s3 = 0;
-  for (const auto& row : r.rows) s3 = std::max(s3, std::abs(row.sigma3 / row.sigma3_target - 1.0));
-  s["max_sigma3_error"] = s3;  // the lateral servo's worst relative error over the rows
-  double inertial = 0;
-  for (const auto& row : r.rows) inertial = std::max(inertial, row.inertial_number);
-  s["max_inertial_number"] = inertial;
-  return s;
+// Seed 001's figures at μ = 0.6 and σ_3 = 1 MPa, read from its text (§3.1–§3.5: "about" values
+// of its Figs. 3, 4a, 6a, 9, 10), for the table beside rollbench's; NaN where the text gives none.
+struct SeedValue {
+  double alpha, friction_deg, dilation_deg, band_acute_deg, thickness_d50;
+};
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+constexpr SeedValue kSeed001[] = {
+    {0.0, 27.0, 14.0, 54.5, 18.0},       // φ_s "about 27°", ψ "about 14°", θ_m "about 54.5°", 18 D50
+    {0.1, kNone, kNone, kNone, 12.0},    // thickness 12 D50
+    {0.2, kNone, 18.5, kNone, kNone},    // ψ maximum "about 18.5°"
+    {0.25, kNone, kNone, 60.0, kNone},   // θ_m maximum "about 60°"
+    {1.0, 39.5, 15.5, 58.0, 10.0},       // φ_s "about 39.5°", ψ 15.5°, θ_m 58°, 10 D50
+};
+constexpr double kSeedYoungOverKn = 0.3;  // E/K_n ≈ 0.3 for K_s/K_n = 1, "very minimal" effect of α (Fig. 3a)
+constexpr double kSeedPoisson = 0.25;     // ν ≈ 0.25 for K_s/K_n = 1 (Fig. 3b)
+
+json fit_json(const ra::LinearFit& f) {
+  return json{{"slope", f.slope}, {"slope_se", f.slope_se}, {"n", f.n}, {"x_lo", f.x_lo}, {"x_hi", f.x_hi}};
+}
+
+json band_json(const ra::ShearBand& b) {
+  return json{{"distinct", b.distinct},
+              {"refined", b.refined},
+              {"localisation_index", b.localisation_index},
+              {"orientation_deg", b.orientation_deg},
+              {"orientation_acute_deg", b.orientation_acute_deg},
+              {"orientation_se_deg", b.orientation_se_deg},
+              {"thickness_d50", b.thickness_d50},
+              {"thickness_resolved", b.thickness_resolved},
+              {"gauss_fwhm_d50", b.gauss_fwhm_d50},
+              {"peak_shear", b.peak_shear},
+              {"background_shear", b.background_shear},
+              {"d50", b.d50},
+              {"particles_used", b.n_valid}};
+}
+
+// The displacement field between two frames (positions of `from`, displacements to `to`).
+ra::DisplacementField field_between(const ra::PositionFrame& from, const ra::PositionFrame& to, const std::vector<double>& radius) {
+  ra::DisplacementField f;
+  f.x = from.x;
+  f.y = from.y;
+  f.radius = radius;
+  f.ux.resize(from.x.size());
+  f.uy.resize(from.x.size());
+  for (std::size_t k = 0; k < from.x.size(); ++k) f.ux[k] = to.x[k] - from.x[k], f.uy[k] = to.y[k] - from.y[k];
+  return f;
+}
+
+// The measures of a finished test (biaxial_analysis.hpp): the curve's, and the shear band of the
+// total displacement since the start of the shear and of the last `band_window` of axial strain
+// (the band active at the end); the strain field of the latter to strain_field.csv.
+json analyse(const ra::BiaxialResult& r, const fs::path& dir) {
+  json a = json::object();
+  std::vector<ra::BiaxialPoint> pts;
+  for (const auto& row : r.rows) pts.push_back({row.eps1, row.eps3, row.sigma1, row.sigma3});
+  double max_s3_error = 0, max_inertial = 0;
+  for (const auto& row : r.rows) {
+    max_s3_error = std::max(max_s3_error, std::abs(row.sigma3 / row.sigma3_target - 1.0));
+    max_inertial = std::max(max_inertial, row.inertial_number);
+  }
+  a["max_sigma3_error"] = max_s3_error;  // the lateral servo's worst relative error over the rows
+  double mean_err = 0;
+  for (const auto& row : r.rows) mean_err += std::abs(row.sigma3 / row.sigma3_target - 1.0);
+  a["mean_sigma3_error"] = r.rows.empty() ? 0.0 : mean_err / static_cast<double>(r.rows.size());
+  a["max_inertial_number"] = max_inertial;
+  try {
+    const ra::BiaxialSummary s = ra::summarise_biaxial(pts);
+    a["peak_friction_deg"] = s.peak_friction_deg;
+    a["eps1_at_peak_friction"] = s.eps1_at_peak_friction;
+    a["peak_deviator"] = s.peak_deviator;
+    a["residual_friction_deg"] = s.residual_friction_deg;
+    a["dilation_deg"] = s.dilation_deg;
+    a["dilation_se_deg"] = s.dilation_se_deg;
+    a["eps1_at_dilation"] = s.eps1_at_dilation;
+    a["dilation_at_peak_deg"] = s.dilation_at_peak_deg;
+    a["young_modulus"] = s.young_modulus;
+    a["young_modulus_se"] = s.young_modulus_se;
+    a["young_over_kn"] = r.k_n > 0 ? s.young_modulus / r.k_n : 0.0;
+    a["young_over_kn_se"] = r.k_n > 0 ? s.young_modulus_se / r.k_n : 0.0;
+    a["poisson_ratio"] = s.poisson_ratio;
+    a["poisson_ratio_se"] = s.poisson_ratio_se;
+    a["young_fit"] = fit_json(s.young_fit);
+    a["poisson_fit"] = fit_json(s.poisson_fit);
+    const ra::BandOrientations t = ra::theoretical_band_orientations(s.peak_friction_deg, s.dilation_deg);
+    a["band_mohr_coulomb_deg"] = t.mohr_coulomb;
+    a["band_roscoe_deg"] = t.roscoe;
+    a["band_arthur_vardoulakis_deg"] = t.arthur_vardoulakis;
+  } catch (const std::exception& e) {
+    a["curve_error"] = e.what();
+  }
+  if (r.frames.size() >= 2) {
+    constexpr double band_window = 0.02;  // axial strain of the incremental field
+    const ra::PositionFrame& last = r.frames.back();
+    std::size_t k0 = 0;
+    for (std::size_t k = 0; k + 1 < r.frames.size(); ++k)
+      if (r.frames[k].eps1 <= last.eps1 - band_window + 1e-9) k0 = k;
+    const auto band = [&](const ra::PositionFrame& from, const char* key, const char* csv) {
+      try {
+        const ra::Box2D box{from.x_lo, from.x_hi, from.y_lo, from.y_hi};
+        const ra::DisplacementField f = field_between(from, last, r.radius);
+        const auto strains = ra::local_strain(f, box);
+        const ra::ShearBand b = ra::find_shear_band(f, box);
+        json j = band_json(b);
+        j["eps1_from"] = from.eps1;
+        j["eps1_to"] = last.eps1;
+        a[key] = j;
+        if (csv) ra::write_strain_field_csv(dir / csv, strains);
+      } catch (const std::exception& e) {
+        a[key] = json{{"error", e.what()}};
+      }
+    };
+    band(r.frames.front(), "band_total", nullptr);
+    band(r.frames[k0], "band_incremental", "strain_field.csv");
+  }
+  return a;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? kNone : s / static_cast<double>(v.size());
+}
+double std_error(const std::vector<double>& v) {
+  if (v.size() < 2) return kNone;
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
+}
+std::string num(double v, int digits = 4) {
+  if (!std::isfinite(v)) return "-";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+// table.csv and table.md of the finished cases under `out`: per α, mean ± standard error over
+// the packings, seed 001's values beside.
+void write_table(const fs::path& out, const std::vector<double>& alphas) {
+  std::string csv = "alpha,packings,peak_friction_deg,peak_friction_se,seed_friction_deg,dilation_deg,dilation_se,seed_dilation_deg,"
+                    "young_over_kn,young_over_kn_se,seed_young_over_kn,poisson_ratio,poisson_se,seed_poisson,distinct_bands,"
+                    "band_acute_deg,band_acute_se,seed_band_acute_deg,band_arthur_vardoulakis_deg,thickness_d50,thickness_se,"
+                    "seed_thickness_d50,max_sigma3_error,max_inertial_number\n";
+  std::string md =
+      "| α | n | φ_s peak (°) | seed | ψ (°) | seed | E/K_n | seed | ν | seed | distinct bands | θ_m (°) | seed | θ_AV (°) | "
+      "thickness (D50) | seed | max σ3 error | max I |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (double a : alphas) {
+    std::vector<double> phi, psi, E, nu, theta, av, thick, s3err, inertial;
+    int n = 0, distinct = 0;
+    if (!fs::is_directory(out / alpha_name(a))) continue;
+    for (const auto& entry : fs::directory_iterator(out / alpha_name(a))) {
+      const fs::path f = entry.path() / "result.json";
+      if (!fs::exists(f)) continue;
+      std::ifstream in(f);
+      const json j = json::parse(in);
+      if (j.value("status", std::string()) != "ok" || !j.contains("analysis")) continue;
+      const json& x = j["analysis"];
+      if (!x.contains("peak_friction_deg")) continue;
+      ++n;
+      phi.push_back(x["peak_friction_deg"]);
+      psi.push_back(x["dilation_deg"]);
+      E.push_back(x["young_over_kn"]);
+      nu.push_back(x["poisson_ratio"]);
+      av.push_back(x["band_arthur_vardoulakis_deg"]);
+      s3err.push_back(x["max_sigma3_error"]);
+      inertial.push_back(x["max_inertial_number"]);
+      // the band of the total displacement since the start of the shear (seed 001 Fig. 8), when distinct and refined
+      if (x.contains("band_total") && x["band_total"].value("distinct", false) && x["band_total"].value("refined", false)) {
+        ++distinct;
+        theta.push_back(x["band_total"]["orientation_acute_deg"]);
+        if (x["band_total"].value("thickness_resolved", false)) thick.push_back(x["band_total"]["thickness_d50"]);
+      }
+    }
+    if (n == 0) continue;
+    SeedValue sv{a, kNone, kNone, kNone, kNone};
+    for (const auto& q : kSeed001)
+      if (q.alpha == a) sv = q;
+    const double s3max = s3err.empty() ? kNone : *std::max_element(s3err.begin(), s3err.end());
+    const double imax = inertial.empty() ? kNone : *std::max_element(inertial.begin(), inertial.end());
+    csv += num(a, 6) + "," + std::to_string(n) + "," + num(mean(phi)) + "," + num(std_error(phi)) + "," + num(sv.friction_deg) + "," +
+           num(mean(psi)) + "," + num(std_error(psi)) + "," + num(sv.dilation_deg) + "," + num(mean(E)) + "," + num(std_error(E)) +
+           "," + num(kSeedYoungOverKn) + "," + num(mean(nu)) + "," + num(std_error(nu)) + "," + num(kSeedPoisson) + "," +
+           std::to_string(distinct) + "," + num(mean(theta)) + "," + num(std_error(theta)) + "," + num(sv.band_acute_deg) + "," +
+           num(mean(av)) + "," + num(mean(thick)) + "," + num(std_error(thick)) + "," + num(sv.thickness_d50) + "," + num(s3max) +
+           "," + num(imax) + "\n";
+    const auto pm = [](const std::vector<double>& v) { return num(mean(v)) + " ± " + num(std_error(v), 2); };
+    md += "| " + num(a, 6) + " | " + std::to_string(n) + " | " + pm(phi) + " | " + num(sv.friction_deg) + " | " + pm(psi) + " | " +
+          num(sv.dilation_deg) + " | " + pm(E) + " | " + num(kSeedYoungOverKn) + " | " + pm(nu) + " | " + num(kSeedPoisson) + " | " +
+          std::to_string(distinct) + "/" + std::to_string(n) + " | " + pm(theta) + " | " + num(sv.band_acute_deg) + " | " + pm(av) +
+          " | " + pm(thick) + " | " + num(sv.thickness_d50) + " | " + num(s3max, 2) + " | " + num(imax, 2) + " |\n";
+  }
+  write_file_atomic((out / "table.csv").string(), csv);
+  write_file_atomic((out / "table.md").string(), md);
 }
 
 void run(const Options& o) {
@@ -218,8 +391,12 @@ void run(const Options& o) {
   };
   std::vector<Job> jobs;
   const fs::path out(o.out);
+  if (o.packing >= packings)
+    throw ra::InputError("biaxial: --packing " + std::to_string(o.packing) + " is not allowed; allowed 0 to packings - 1 = " +
+                         std::to_string(packings - 1));
   for (double a : alphas)
     for (int k = 0; k < packings; ++k) {
+      if (o.packing >= 0 && k != o.packing) continue;
       json bj = b;
       if (a >= 0) bj["model"]["rolling_params"]["alpha"] = a;
       const fs::path dir = out / (a >= 0 ? alpha_name(a) : "case") / ("p" + std::to_string(k));
@@ -233,6 +410,7 @@ void run(const Options& o) {
   // samples first, one per packing (seed + k), reused when present
   std::vector<ra::Sample> samples(packings);
   for (int k = 0; k < packings; ++k) {
+    if (o.packing >= 0 && k != o.packing) continue;
     const fs::path sp = out / "samples" / ("p" + std::to_string(k) + ".sample");
     if (fs::exists(sp)) {
       samples[k] = ra::Sample::load(sp.string());
@@ -284,21 +462,25 @@ void run(const Options& o) {
                {"axial_strain_rate", r.axial_strain_rate}, {"height0", r.height0}, {"width0", r.width0},
                {"consolidation_steps", r.consolidation_steps}, {"consolidated_solid_fraction", r.consolidated_solid_fraction},
                {"mean_diameter", r.mean_diameter}, {"fast_path", r.fast_path}, {"ledger_closed", r.ledger_closed},
-               {"max_ledger_residual", r.max_ledger_residual}, {"timing", ra::to_json(r.timing)}, {"summary", summary(r)},
-               {"config", ra::fields_to_json(cfg)}, {"date", utc_now()}, {"wall_seconds", wall}};
+               {"max_ledger_residual", r.max_ledger_residual}, {"timing", ra::to_json(r.timing)},
+               {"analysis", analyse(r, j.dir)}, {"k_n", r.k_n}, {"config", ra::fields_to_json(cfg)}, {"date", utc_now()}, {"wall_seconds", wall}};
       if (const char* commit = std::getenv("ROLLBENCH_COMMIT")) res["rollbench_commit"] = commit;
       write_file_atomic((j.dir / "result.json").string(), res.dump(2) + "\n");  // last: the case is finished
       std::lock_guard<std::mutex> g(io);
       if (r.status != ra::CaseStatus::ok) ++failures;
       if (!o.quiet)
-        std::fprintf(stderr, "rollbench biaxial: %s: %s, peak sin phi %.4f at eps1 %.4f, %.0f s\n", j.dir.string().c_str(),
-                     ra::to_string(r.status).c_str(), res["summary"].value("peak_stress_ratio", 0.0),
-                     res["summary"].value("eps1_at_peak", 0.0), wall);
+        std::fprintf(stderr, "rollbench biaxial: %s: %s, peak friction angle %.2f deg, dilation %.2f deg, %.0f s\n",
+                     j.dir.string().c_str(), ra::to_string(r.status).c_str(), res["analysis"].value("peak_friction_deg", 0.0),
+                     res["analysis"].value("dilation_deg", 0.0), wall);
     }
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < std::max(1, o.jobs); ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  if (sweep_alpha) {
+    write_table(out, alphas);
+    if (!o.quiet) std::cerr << "rollbench biaxial: table in " << (out / "table.md").string() << "\n";
+  }
   if (failures > 0) throw std::runtime_error(std::to_string(failures.load()) + " biaxial case(s) failed (see above)");
 }
 }  // namespace
@@ -315,6 +497,8 @@ void add_biaxial_command(CLI::App& app) {
   cmd->add_option("--sigma3", o->sigma3, "confining stress (N/m), also the preparation pressure")->check(CLI::PositiveNumber);
   cmd->add_option("--mu", o->mu, "interparticle friction coefficient")->check(CLI::PositiveNumber);
   cmd->add_option("--inertial-number", o->inertial_number, "axial inertial number of the test")->check(CLI::PositiveNumber);
+  cmd->add_option("--packing", o->packing, "run only this packing (0 to packings - 1; the table still gathers every finished one)")
+      ->check(CLI::Range(0, 999));
   cmd->add_option("--jobs", o->jobs, "cases run at the same time")->check(CLI::Range(1, 256));
   cmd->add_option("--threads", o->threads, "OpenMP threads per case")->check(CLI::Range(1, 4096));
   cmd->add_flag("--quiet", o->quiet, "no progress lines");

@@ -37,6 +37,7 @@ const std::vector<FieldSpec<BiaxialConfig>>& BiaxialConfig::fields() {
       field("snapshot_interval", &C::snapshot_interval, "-", 0, kInf, "axial strain between LAMMPS dumps; 0: none"),
       text_field("snapshot_path", &C::snapshot_path, "dump file (all snapshots appended; their contacts in <path>.contacts)"),
       field("fabric_curves", &C::fabric_curves, "-", 0, 1, "1: a micro-structure row (fabric.csv) at every curve row"),
+      field("frame_interval", &C::frame_interval, "-", 0, kInf, "axial strain between the position frames of the shear-band analysis", true),
       field("ledger_tolerance", &C::ledger_tolerance, "-", 0, kInf, "|ledger residual| above this flags the run", true),
       field("consolidation_tolerance", &C::consolidation_tolerance, "-", 0, 1,
             "consolidation ends when |sigma/sigma3 - 1| < tol on both axes (and static)", true, true),
@@ -116,7 +117,7 @@ BiaxialResult run_biaxial(const Sample& sample, const BiaxialConfig& cfg, const 
   // the stiffer of the particles' and the walls' contacts sets the step
   TimeStepInfo ts = time_step_info(sample, model, S3, cfg.dt_factor);
   const TimeStepInfo tw = time_step_info(sample, wall_model, S3, cfg.dt_factor);
-  if (tw.dt_default < ts.dt_default) ts.t_c = tw.t_c, ts.dt_default = tw.dt_default;
+  if (tw.dt_default < ts.dt_default) ts.t_c = tw.t_c, ts.dt_default = tw.dt_default;  // k_n stays the particles'
   ts.dt_stable = std::min(ts.dt_stable, tw.dt_stable);
   double dt = ts.dt_default;
   if (cfg.dt > 0) {

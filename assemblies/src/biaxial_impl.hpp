@@ -3,8 +3,10 @@
 // walls 0, 1 the bottom and top platens (axis y), 2, 3 the low and high lateral walls (axis x).
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <numeric>
 
 #include "any_law.hpp"
 #include "rollbench/assemblies/biaxial.hpp"
@@ -95,6 +97,7 @@ BiaxialResult biaxial_impl(const Model& model, const Model& wall_model, const Sa
   res.fast_path = is_fast_model<Model>;
   const double d_mean = s.mean_diameter();
   res.mean_diameter = d_mean;
+  res.k_n = ts.k_n;
   double rho_mean = 0;
   for (double r : s.density) rho_mean += r;
   rho_mean /= static_cast<double>(s.size());
@@ -183,6 +186,26 @@ BiaxialResult biaxial_impl(const Model& model, const Model& wall_model, const Sa
   const std::int64_t total_steps = std::max<std::int64_t>(1, std::llround(n_steps));
   const std::int64_t out_steps = interval_steps(cfg.output_interval);
   const std::int64_t snap_steps = cfg.snapshot_interval > 0 ? interval_steps(cfg.snapshot_interval) : 0;
+  const std::int64_t frame_steps = interval_steps(cfg.frame_interval);
+  // positions in ascending id order, for the displacement field
+  std::vector<std::size_t> slot_of_id(e.n());
+  const auto sort_by_id = [&] {
+    std::iota(slot_of_id.begin(), slot_of_id.end(), std::size_t{0});
+    std::sort(slot_of_id.begin(), slot_of_id.end(), [&](std::size_t a, std::size_t b) { return e.id[a] < e.id[b]; });
+  };
+  const auto add_frame = [&] {
+    sort_by_id();
+    PositionFrame f;
+    f.eps1 = (H0 - e.L[1]) / H0;
+    f.x_lo = e.lo[0], f.x_hi = e.lo[0] + e.L[0], f.y_lo = e.lo[1], f.y_hi = e.lo[1] + e.L[1];
+    f.x.resize(e.n());
+    f.y.resize(e.n());
+    for (std::size_t k = 0; k < e.n(); ++k) f.x[k] = e.x[slot_of_id[k]].x, f.y[k] = e.x[slot_of_id[k]].y;
+    res.frames.push_back(std::move(f));
+  };
+  add_frame();
+  res.radius.resize(e.n());
+  for (std::size_t k = 0; k < e.n(); ++k) res.radius[k] = e.R[slot_of_id[k]];
 
   for (double& d : e.diss_total) d = 0.0;  // as the sheared case: the first evaluation is not work of the run
   e.ext_work = 0.0;
@@ -256,6 +279,7 @@ BiaxialResult biaxial_impl(const Model& model, const Model& wall_model, const Sa
       }
     }
     if (snap_steps && (next % snap_steps == 0 || next == total_steps)) append_snapshot(e, cfg.snapshot_path);
+    if (next % frame_steps == 0 || next == total_steps) add_frame();
   }
   const double wall = elapsed();
   for (const auto& r : res.rows) res.max_ledger_residual = std::max(res.max_ledger_residual, std::abs(r.ledger_residual));

@@ -31,7 +31,7 @@ set_tests_properties(fuzz_case_reader PROPERTIES LABELS "robustness;fuzz;assembl
 add_executable(fabric_tests fabric_tests.cpp)
 target_link_libraries(fabric_tests PRIVATE rollbench_assemblies rollbench_warnings GTest::gtest_main)
 include(GoogleTest)
-gtest_discover_tests(fabric_tests PROPERTIES LABELS "assemblies;fabric" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(fabric_tests TEST_LIST fabric_test_names PROPERTIES TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
 # The biaxial-test measures and the shear-band finder on closed-form curves and constructed
 # displacement fields (biaxial_analysis.hpp, docs/biaxial.md).
@@ -41,5 +41,13 @@ gtest_discover_tests(biaxial_tests TEST_LIST biaxial_test_names PROPERTIES TIMEO
 # gtest_discover_tests (CMake 3.25) splits a list-valued property ("assemblies;biaxial" becomes the
 # label assemblies and a property named biaxial), so the two labels are set after discovery.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/biaxial_labels.cmake
-  "set_tests_properties(\${biaxial_test_names} PROPERTIES LABELS \"assemblies;biaxial\")\n")
+  "set_tests_properties(\${biaxial_test_names} PROPERTIES LABELS \"assemblies;biaxial\")\n"
+  "set_tests_properties(\${fabric_test_names} PROPERTIES LABELS \"assemblies;fabric\")\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/biaxial_labels.cmake)
+
+# The biaxial test's solver side (biaxial_run_tests.cpp): box sample, consolidation, wall
+# stresses against the Love–Weber average, the lateral servo, ledger, threads, bad input.
+add_executable(biaxial_run_tests biaxial_run_tests.cpp)
+target_link_libraries(biaxial_run_tests PRIVATE rollbench_assemblies rollbench_warnings GTest::gtest_main)
+add_test(NAME assemblies_biaxial_run COMMAND biaxial_run_tests)
+set_tests_properties(assemblies_biaxial_run PROPERTIES LABELS "assemblies;biaxial" TIMEOUT 600)

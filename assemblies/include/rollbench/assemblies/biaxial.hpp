@@ -1,8 +1,8 @@
-// rollbench — 2D biaxial compression (seed 001, ../shared/spec/assemblies.md §4): a rectangular
+// rollbench — 2D biaxial compression (seed 001; docs/biaxial.md §8): a rectangular
 // disk sample between four walls, the top and bottom platens driven toward each other at a
 // constant axial strain rate, the lateral walls servo-controlled at a constant confining stress
 // σ_3. Internal step loop: biaxial_impl.hpp; the measures of the curve and the shear band:
-// biaxial_analysis.hpp; docs/biaxial.md.
+// biaxial_analysis.hpp.
 //
 // Source: seed 001 (Mohamed & Gutierrez 2010, PFC 2D): 12 cm × 6 cm, radii 0.3–0.8 mm,
 // frictionless walls, lateral walls of stiffness K_w = K_n/10 ("semi-rigid", a membrane's
@@ -43,6 +43,7 @@ struct BiaxialConfig {
   double snapshot_interval = 0.0;  // axial strain between LAMMPS dumps; 0: none
   std::string snapshot_path;       // dump file (its contacts in <path>.contacts, fabric.hpp)
   int fabric_curves = 0;           // 1: a micro-structure row (fabric.hpp) at every curve row
+  double frame_interval = 0.01;    // axial strain between the position frames kept for the shear band (BiaxialResult::frames)
   double ledger_tolerance = 1e-2;  // |ledger residual| above this flags the run
   // isotropic consolidation before the shear: all four walls servo-controlled to σ_3 until
   // |σ/σ_3 − 1| < tolerance on both axes and E_kin < static_kinetic_ratio · N σ_3 d̄²
@@ -75,6 +76,13 @@ struct BiaxialRow {
   static const std::vector<FieldSpec<BiaxialRow>>& fields();
 };
 
+// The particles' positions at one instant, in id order (BiaxialResult::frames), and the box then.
+struct PositionFrame {
+  double eps1 = 0;
+  double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;  // the walls, m
+  std::vector<double> x, y;                        // m
+};
+
 struct BiaxialResult {
   CaseStatus status = CaseStatus::ok;
   std::string message;
@@ -84,11 +92,14 @@ struct BiaxialResult {
   double consolidated_solid_fraction = 0;  // φ at the start of the shear
   std::int64_t consolidation_steps = 0;
   double mean_diameter = 0;        // d̄ of the sample, m
+  double k_n = 0;                  // the particles' normal stiffness at the expected overlap (TimeStepInfo), N/m
   bool fast_path = false;
   bool ledger_closed = true;
   double max_ledger_residual = 0;
   std::vector<BiaxialRow> rows;
   std::vector<FabricCurveRow> fabric;  // one per row (fabric_curves = 1)
+  std::vector<PositionFrame> frames;   // at the start of the shear, every frame_interval and at the end
+  std::vector<double> radius;          // in id order, m
   Timing timing;
 };
 
