@@ -33,6 +33,11 @@ if(BUILD_TESTING)
   add_test(NAME cli_fabric
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/fabric_cli.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/fabric_cli_work)
   set_tests_properties(cli_fabric PROPERTIES LABELS "assemblies;cli;fabric" TIMEOUT 300)
+  # `rollbench biaxial` on 200 disks: outputs, the consolidated start, alpha raises the peak
+  # friction angle, a rerun reuses the finished cases, bad input refused (app/tests/biaxial_cli.sh)
+  add_test(NAME cli_biaxial
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/biaxial_cli.sh $<TARGET_FILE:rollbench> ${CMAKE_CURRENT_BINARY_DIR}/biaxial_cli_work)
+  set_tests_properties(cli_biaxial PROPERTIES LABELS "assemblies;cli;biaxial" TIMEOUT 600)
   # `rollbench verify --engine lammps|liggghts` on a small subset, physics asserted with stated
   # tolerances (app/tests/engines.sh); SKIP (77) when lmp, liggghts or mpirun is missing
   add_test(NAME engines_verify

@@ -274,9 +274,21 @@ std::string num(double v, int digits = 4) {
   return b;
 }
 
-// table.csv and table.md of the finished cases under `out`: per α, mean ± standard error over
-// the packings, seed 001's values beside.
-void write_table(const fs::path& out, const std::vector<double>& alphas) {
+// table.csv and table.md of every finished case under `out` (all its alpha_* folders, whichever
+// run computed them): per α, mean ± standard error over the packings, seed 001's values beside.
+void write_table(const fs::path& out) {
+  std::vector<double> alphas;
+  for (const auto& entry : fs::directory_iterator(out)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_directory() || name.rfind("alpha_", 0) != 0) continue;
+    try {
+      std::size_t used = 0;
+      const double a = std::stod(name.substr(6), &used);
+      if (used == name.size() - 6 && alpha_name(a) == name) alphas.push_back(a);
+    } catch (const std::exception&) {
+    }
+  }
+  std::sort(alphas.begin(), alphas.end());
   std::string csv = "alpha,packings,peak_friction_deg,peak_friction_se,seed_friction_deg,dilation_deg,dilation_se,seed_dilation_deg,"
                     "young_over_kn,young_over_kn_se,seed_young_over_kn,poisson_ratio,poisson_se,seed_poisson,distinct_bands,"
                     "band_acute_deg,band_acute_se,seed_band_acute_deg,band_arthur_vardoulakis_deg,thickness_d50,thickness_se,"
@@ -478,7 +490,7 @@ void run(const Options& o) {
   for (int t = 0; t < std::max(1, o.jobs); ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (sweep_alpha) {
-    write_table(out, alphas);
+    write_table(out);
     if (!o.quiet) std::cerr << "rollbench biaxial: table in " << (out / "table.md").string() << "\n";
   }
   if (failures > 0) throw std::runtime_error(std::to_string(failures.load()) + " biaxial case(s) failed (see above)");
