@@ -124,7 +124,7 @@ class Engine {
   std::vector<State> wall_hist[4];
   std::vector<std::uint8_t> wall_touch[4];
   // walls: particles within R + skin of a wall at the last rebuild (the only ones that can touch
-  // one before the next; see needs_rebuild), and the walls' positions along g then
+  // one before the next; see needs_rebuild), and the walls' planes then
   std::vector<std::uint8_t> wall_near;
   std::vector<std::int32_t> wall_near_list;  // the same, ascending
   double wall_build[4]{};  // wall planes at the last rebuild
