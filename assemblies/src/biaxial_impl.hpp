@@ -65,14 +65,13 @@ BiaxialRow biaxial_row(const Engine<2, Model>& e, double H0, double W0, double r
   r.sigma_xx = sig[0];
   r.sigma_yy = sig[1];
   r.solid_fraction = v_solid / e.volume();
-  const double N = static_cast<double>(e.n());
-  const double nc = e.last.n_contacts + e.last.n_wall_contacts;
-  r.coordination = (2 * e.last.n_contacts + e.last.n_wall_contacts) / N;
-  r.sliding_fraction = nc > 0 ? e.last.n_sliding / nc : 0.0;
-  r.rolling_mobilised_fraction = nc > 0 ? e.last.n_rolling / nc : 0.0;
+  const ContactCounts cc = contact_counts(e);
+  r.coordination = cc.coordination;
+  r.sliding_fraction = cc.sliding_fraction;
+  r.rolling_mobilised_fraction = cc.rolling_mobilised_fraction;
   double spin = 0;
   for (std::size_t p = 0; p < e.n(); ++p) spin += std::abs(e.w_full(p).z);
-  r.mean_abs_spin = spin / N;
+  r.mean_abs_spin = spin / static_cast<double>(e.n());
   const double p = 0.5 * (ws.sigma1 + ws.sigma3);
   r.inertial_number = p > 0 ? rate * d_mean * std::sqrt(rho_mean / p) : 0.0;
   double ke_t, ke_r;
@@ -82,8 +81,7 @@ BiaxialRow biaxial_row(const Engine<2, Model>& e, double H0, double W0, double r
   r.dissipated = e.diss_total[0] + e.diss_total[1] + e.diss_total[2] + e.diss_total[3];
   r.external_work = e.ext_work;
   const double E = r.kinetic_energy + r.stored;
-  const double scale = std::max({std::abs(E0), std::abs(E), r.dissipated, std::abs(r.external_work), 1e-300});
-  r.ledger_residual = (E + r.dissipated - E0 - r.external_work) / scale;
+  r.ledger_residual = ledger_residual(E, r.dissipated, E0, r.external_work);
   return r;
 }
 

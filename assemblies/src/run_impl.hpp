@@ -300,6 +300,29 @@ FabricCurveRow fabric_curve_row(const Engine<DIM, Model>& e) {
   return r;
 }
 
+// Per-step contact counts of a curve row (sweep and biaxial alike): coordination 2 N_c/N with a
+// wall contact counted once, and the fractions of contacts (pairs and walls) sliding and at the
+// rolling limit.
+struct ContactCounts {
+  double coordination = 0, sliding_fraction = 0, rolling_mobilised_fraction = 0;
+};
+template <int DIM, class Model>
+ContactCounts contact_counts(const Engine<DIM, Model>& e) {
+  ContactCounts c;
+  const double nc = e.last.n_contacts + e.last.n_wall_contacts;
+  c.coordination = (2 * e.last.n_contacts + e.last.n_wall_contacts) / static_cast<double>(e.n());
+  c.sliding_fraction = nc > 0 ? e.last.n_sliding / nc : 0.0;
+  c.rolling_mobilised_fraction = nc > 0 ? e.last.n_rolling / nc : 0.0;
+  return c;
+}
+
+// The energy ledger's residual (E + D − E_0 − W)/scale, scale the largest of |E_0|, |E|, D, |W|:
+// E the kinetic and stored energy now, D the dissipated energy and W the external work since E_0.
+inline double ledger_residual(double E, double D, double E0, double W) {
+  const double scale = std::max({std::abs(E0), std::abs(E), D, std::abs(W), 1e-300});
+  return (E + D - E0 - W) / scale;
+}
+
 template <int DIM, class Model>
 CurveRow make_row(const Engine<DIM, Model>& e, const RunState& rs, double d_mean, double rho_mean, double v_solid,
                   double target) {
@@ -325,11 +348,11 @@ CurveRow make_row(const Engine<DIM, Model>& e, const RunState& rs, double d_mean
   const double V = e.volume();
   r.volumetric_strain = std::log(V / rs.V0);
   r.solid_fraction = v_solid / V;
+  const ContactCounts cc = contact_counts(e);
+  r.coordination = cc.coordination;
+  r.sliding_fraction = cc.sliding_fraction;
+  r.rolling_mobilised_fraction = cc.rolling_mobilised_fraction;
   const double N = static_cast<double>(e.n());
-  const double nc = e.last.n_contacts + e.last.n_wall_contacts;
-  r.coordination = (2 * e.last.n_contacts + e.last.n_wall_contacts) / N;
-  r.sliding_fraction = nc > 0 ? e.last.n_sliding / nc : 0.0;
-  r.rolling_mobilised_fraction = nc > 0 ? e.last.n_rolling / nc : 0.0;
   // vorticity axis ĝ × x̂: −z (2D), +y (3D)
   double spin = 0;
   for (std::size_t p = 0; p < e.n(); ++p) {
@@ -355,8 +378,7 @@ CurveRow make_row(const Engine<DIM, Model>& e, const RunState& rs, double d_mean
   r.remap_work = e.remap_work;
   const double E = ke_t + ke_r + r.stored_normal + r.stored_tangential + r.stored_rolling + r.stored_twisting;
   const double D = r.dissipated_normal + r.dissipated_tangential + r.dissipated_rolling + r.dissipated_twisting;
-  const double scale = std::max({std::abs(rs.E0), std::abs(E), D, std::abs(r.external_work), 1e-300});
-  r.ledger_residual = (E + D - rs.E0 - r.external_work) / scale;
+  r.ledger_residual = ledger_residual(E, D, rs.E0, r.external_work);
   return r;
 }
 

@@ -705,17 +705,23 @@ TEST(AssembliesContactLoop, WindowedVectorLoopEqualsPlainPairLoopFastPathLaws) {
     expect_windowed_loop_equals_plain_loop<2>(M{luding2, tang, Epsd({0.1, 3.0, 0.3, 0.5, 0.0}), {}}, sample_2d(), dt2,
                                               "2D luding_adhesive + epsd");
   }
+  {
+    // Iwashita–Oda (the biaxial test's law): J_n = 0.5, α = 0.1 so that the cap is reached
+    using M = ContactModel<LinearSpringDashpot, TangentialSpringDashpotSlider, IwashitaOda, NoTwisting>;
+    expect_windowed_loop_equals_plain_loop<2>(M{linear, tang, IwashitaOda({0.1, 0.5}), {}}, sample_2d(), dt2,
+                                              "2D linear + iwashita_oda");
+  }
 }
 
-// The fast path holds every law of the shear-rate comparison with both normal laws, and the
-// result says which path a run took.
+// The fast path holds every law of the shear-rate comparison and Iwashita–Oda with both normal
+// laws, and the result says which path a run took.
 TEST(AssembliesDispatch, FastPathHoldsTheComparedLaws) {
 #ifdef ROLLBENCH_MINIMAL_FAST_PATH
   GTEST_SKIP() << "built with ROLLBENCH_MINIMAL_FAST_PATH (the sanitizer build): the fast path holds one loop";
 #endif
   for (const char* normal : {"linear_spring_dashpot", "luding_adhesive"})
     for (const char* rolling : {"none", "spin_torque_total_force", "spin_torque_elastic_force", "relative_constant_torque",
-                                "kuhn_bagi_spring", "luding_spring", "contact_point_spring", "epsd"}) {
+                                "kuhn_bagi_spring", "luding_spring", "contact_point_spring", "epsd", "iwashita_oda"}) {
       ModelSpec m;
       m.normal = normal;
       m.rolling = rolling;

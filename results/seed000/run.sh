@@ -4,6 +4,7 @@
 #                                     folder, committing every finished case as it finishes
 #   results/seed000/run.sh --no-commit   the same without git commits
 #   ROLLBENCH_JOBS=1 results/seed000/run.sh   one case at a time (default: one per core)
+#   ROLLBENCH_BIN=FILE ROLLBENCH_BIN_COMMIT=SHA results/seed000/run.sh   that binary, no build
 # The sweep folder is results/seed000/sweep (plan.json, samples/, cases/, tables); the decision
 # (verdict.csv, verdict.md, did_packings.csv, seed_000_claims.csv, plots/) is copied up into
 # results/seed000/. A fresh clone resumes from the committed cases (`--resume` recomputes only
@@ -15,12 +16,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
 commit_results=1
 [[ "${1:-}" == "--no-commit" ]] && commit_results=0
-"$repo/run.sh" build
-# the run's binary is frozen at its start: a rebuild of the tree while it runs changes nothing
-bin="$(mktemp -d)/rollbench"
-cp "${ROLLBENCH_BUILD_DIR:-$repo/build}/app/rollbench" "$bin"
-jobs="${ROLLBENCH_JOBS:-$(nproc)}"   # cases run concurrently (default: one per core)
-export ROLLBENCH_COMMIT="$(git -C "$repo" rev-parse HEAD)$(git -C "$repo" diff --quiet HEAD -- . ':!results' || echo '+uncommitted')"
+source "$repo/results/lib.sh"
+rb_binary
 cmd="rollbench sweep --preset decisive --out results/seed000/sweep --resume --jobs $jobs --quiet"
 sweep="$here/sweep"
 publish() {  # the decision of the cases finished so far, copied up next to RUN.md
@@ -29,16 +26,9 @@ publish() {  # the decision of the cases finished so far, copied up next to RUN.
   rm -rf "$here/plots"; cp -r "$sweep/plots" "$here/plots"
 }
 start=$(date -u +%FT%TZ); t0=$(date +%s)
-machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/Mem:/{print $2}') GiB"
-commit_now() {  # commit only this folder (other work in the tree is left alone); retry on a busy index
-  (( commit_results )) || return 0
+commit_now() {
   local n; n=$(ls "$sweep"/cases/*/result.json 2>/dev/null | wc -l)
-  for _ in 1 2 3; do
-    git -C "$repo" add -- "$here" 2>/dev/null &&
-      git -C "$repo" commit -q -m "results/seed000: $n of $(<"$here/.n_cases") decisive cases finished ($1)" -- "$here" 2>/dev/null && return 0
-    git -C "$repo" diff --cached --quiet -- "$here" 2>/dev/null && return 0  # nothing new
-    sleep 5
-  done
+  rb_commit "results/seed000: $n of $(<"$here/.n_cases") decisive cases finished ($1)"
 }
 "$bin" sweep --preset decisive --list-cases | wc -l > "$here/.n_cases"
 {

@@ -17,23 +17,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
 commit_results=1
 [[ "${1:-}" == "--no-commit" ]] && commit_results=0
-# ROLLBENCH_BIN=path: run that binary (built from this commit) instead of building first
-[[ -n "${ROLLBENCH_BIN:-}" ]] || "$repo/run.sh" build
-bin="$(mktemp -d)/rollbench"  # frozen at the start: a rebuild while it runs changes nothing
-cp "${ROLLBENCH_BIN:-${ROLLBENCH_BUILD_DIR:-$repo/build}/app/rollbench}" "$bin"
-jobs="${ROLLBENCH_JOBS:-$(nproc)}"
-# the binary's source commit: this tree's, or the one stated with ROLLBENCH_BIN (ROLLBENCH_BIN_COMMIT)
-export ROLLBENCH_COMMIT="${ROLLBENCH_BIN_COMMIT:-$(git -C "$repo" rev-parse HEAD)$(git -C "$repo" diff --quiet HEAD -- . ':!results' || echo '+uncommitted')}"
-machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/Mem:/{print $2}') GiB"
-commit_now() {  # this folder only; retry on a busy index
-  (( commit_results )) || return 0
-  for _ in 1 2 3; do
-    git -C "$repo" add -- "$here" 2>/dev/null &&
-      git -C "$repo" commit -q -m "results/seed003: $1" -- "$here" 2>/dev/null && return 0
-    git -C "$repo" diff --cached --quiet -- "$here" 2>/dev/null && return 0
-    sleep 5
-  done
-}
+source "$repo/results/lib.sh"
+rb_binary
 cd "$repo"
 # spread over the range first, so that a partial run already shows the trends
 for mu in 0 0.2 0.6 1 0.1 0.4 0.05; do
@@ -47,5 +32,5 @@ for mu in 0 0.2 0.6 1 0.1 0.4 0.05; do
   "$bin" sweep --preset "$preset" --out "$out" --resume --jobs "$jobs" --quiet || rc=$?
   echo "- $(date -u +%FT%TZ): $name ended with exit code $rc after $(( $(date +%s) - t0 )) s wall time" >>"$here/RUN.md"
   python3 "$here/trend.py" >/dev/null || true
-  commit_now "$name finished (exit $rc)"
+  rb_commit "results/seed003: $name finished (exit $rc)"
 done

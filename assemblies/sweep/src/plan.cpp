@@ -24,12 +24,7 @@ std::string seed_label(std::string_view entry) {
   return l.empty() || !e.elastic_force ? l : l + " (F_el)";
 }
 
-std::vector<std::string> comparison_models() {
-  std::vector<std::string> out;
-  for (const auto& t : RollingLaws::traits())
-    if (t.fast_path && t.expected.response != Response::free) out.emplace_back(t.name);
-  return out;
-}
+std::vector<std::string> comparison_models() { return law_names(ComparisonRollingLaws{}); }
 
 const std::vector<std::string>& reference_models() {
   static const std::vector<std::string> refs{RollingLaws::free_law(), RollingLaws::name_with_label("M5")};

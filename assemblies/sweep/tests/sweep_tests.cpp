@@ -198,9 +198,7 @@ TEST(SweepPlan, PresetsValidAndSpanTwentyInInertialNumber) {
   for (const auto& name : {"quick", "paper"}) {
     const auto p = rs::make_preset(name);
     EXPECT_GE(p.inertial_numbers.back() / p.inertial_numbers.front(), 20.0 * (1 - 1e-12)) << name;
-#ifndef ROLLBENCH_MINIMAL_FAST_PATH  // the compared laws are the fast path's, which that build reduces to one loop
     EXPECT_EQ(p.models, rs::comparison_models()) << name;
-#endif
     EXPECT_EQ(p.states.size(), 2u);
     EXPECT_EQ(p.psds.size(), 2u);
   }

@@ -42,6 +42,7 @@
 // constant_torque_against_rolling).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string_view>
 #include <type_traits>
@@ -176,6 +177,40 @@ inline SliderStep spring_dashpot_slider(Vec3& xi, const Vec3& v, double k, doubl
   out.slipping = slip;
   out.stored_energy = e_after;
   out.power_dissipated = gamma * norm2(v) + (dt > 0.0 ? slip_energy / dt : 0.0);
+  return out;
+}
+
+// One step of a capped rotational spring, for the elastic-plastic rolling laws (EPSD, epsd.hpp;
+// Iwashita–Oda, iwashita_oda.hpp): on a moment M_old that the caller has already carried into the
+// current frame (history_to_current_frame),
+//   M_trial = M_old − k ω Δt;  M = M_trial min(1, M_max/|M_trial|)   (|M| ≤ M_max, on the limit in slip)
+// The scale is written as min(1, M_max/|M|) (the same number on both sides; 0/0 gives 1, a zero
+// moment stays zero) because GCC turns `slip ? a : 1.0` times M into two conditional stores, which
+// stop the vectorisation of the solver's contact loop; for the same reason the law passes and
+// stores values, never a reference into its State. Energy: stored |M|²/(2k); slip energy the mean
+// spring torque times the slip rotation, (M_old + M)·(M_trial − M)/(2k), the trapezoidal booking
+// of the slider above (exactly 0 below the limit, where M = M_trial); a step that reverses the
+// spring (M_old·M_trial < 0) books the energy the cap removes, (|M_trial|² − |M|²)/(2k). A spring
+// of zero stiffness stores and dissipates nothing.
+struct CappedSpringStep {
+  Vec3 M;
+  double stored_energy = 0;
+  double slip_energy = 0;  // J, over the step
+  bool slipping = false;
+};
+
+inline CappedSpringStep capped_rotational_spring(const Vec3& M_old, const Vec3& w, double k, double M_max,
+                                                 double dt) {
+  CappedSpringStep out;
+  const Vec3 M_trial = M_old + (-k * dt) * w;
+  const double m2 = norm2(M_trial);
+  out.slipping = m2 > M_max * M_max;
+  const double scale = std::min(1.0, M_max / std::sqrt(m2));
+  out.M = scale * M_trial;
+  const double w_slip = dot(M_old, M_trial) >= 0.0 ? dot(M_old + out.M, M_trial - out.M)
+                                                  : norm2(M_trial) - norm2(out.M);
+  out.slip_energy = k > 0.0 ? w_slip / (2.0 * k) : 0.0;
+  out.stored_energy = k > 0.0 ? norm2(out.M) / (2.0 * k) : 0.0;
   return out;
 }
 

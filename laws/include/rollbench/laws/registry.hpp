@@ -108,14 +108,21 @@ struct LawList {};
 // reference `none`, and Luding's normal law of seed 000. The run's result says which path it
 // took (`fast_path`).
 //
+// ComparisonRollingLaws is a separate declaration: the rolling laws of the shear-rate comparison
+// (the sweep's models, sweep/plan.hpp comparison_models) are seed 000's five models and the other
+// readings of them. A law put on the fast path for speed alone (Iwashita–Oda, for the biaxial
+// test) does not join the comparison by that.
+//
 // ROLLBENCH_MINIMAL_FAST_PATH (a compile definition for builds that must compile fast: the
 // sanitizer build, the one-place test) keeps one fast loop, the reference laws', and sends every
 // other law through the per-contact switch: the same numbers, more slowly.
+using ComparisonRollingLaws = LawList<SpinTorqueTotalForce, SpinTorqueElasticForce, RelativeConstantTorque,
+                                      KuhnBagiSpring, LudingSpring, ContactPointSpring, Epsd>;
 #ifndef ROLLBENCH_MINIMAL_FAST_PATH
 using FastNormalLaws = LawList<LinearSpringDashpot, LudingAdhesive>;
 using FastTangentialLaws = LawList<TangentialSpringDashpotSlider>;
 using FastRollingLaws = LawList<NoRolling, SpinTorqueTotalForce, SpinTorqueElasticForce, RelativeConstantTorque,
-                                KuhnBagiSpring, LudingSpring, ContactPointSpring, Epsd>;
+                                KuhnBagiSpring, LudingSpring, ContactPointSpring, Epsd, IwashitaOda>;
 using FastTwistingLaws = LawList<NoTwisting>;
 // Off the fast path the solver still compiles dedicated loops for these (the rest of a kind goes
 // through the per-contact switch): the reference normal law, the reference rolling law and the
@@ -141,6 +148,15 @@ template <class Law, class List>
 inline constexpr bool law_in_list = false;
 template <class Law, class... L>
 inline constexpr bool law_in_list<Law, LawList<L...>> = (std::is_same_v<Law, L> || ...);
+
+template <class List, class Of>
+inline constexpr bool list_within = false;
+template <class... L, class Of>
+inline constexpr bool list_within<LawList<L...>, Of> = (law_in_list<L, Of> && ...);
+#ifndef ROLLBENCH_MINIMAL_FAST_PATH
+static_assert(list_within<ComparisonRollingLaws, FastRollingLaws>,
+              "the shear-rate comparison's laws run on the fast path (its sweeps are the longest runs)");
+#endif
 
 // Whether the solver's fast path takes this law (with the other kinds' fast-path laws).
 template <class Law>

@@ -29,9 +29,8 @@ struct FieldSpec;  // fields.hpp: one list per type drives its JSON keys, ranges
 
 namespace rollbench::sweep {
 
-// The models of the comparison: the rolling laws of the solver's fast path (registry.hpp
-// FastRollingLaws: seed 000's five models and the other readings), less the free reference, in
-// registry order.
+// The models of the comparison: registry.hpp's ComparisonRollingLaws (seed 000's five models and
+// the other readings of them, in registry order).
 std::vector<std::string> comparison_models();
 // The references of the difference-in-differences: the free law (the registry's rolling law of
 // response `free`) first, then seed 000's M5.

@@ -136,36 +136,20 @@ struct Epsd {
     const double k_r = fn.k_n > 0.0 ? p.c * fn.k_n * p.mu_r * p.mu_r * k.R_star * k.R_star : 0.0;
     // M_m = μ_r R* |F_n|
     const double M_m = p.mu_r * k.R_star * F;
-    // worked on in a local and stored once (in-place updates of the history blocked GCC's
-    // vectorisation of the solver's contact loop: "compilation time alias")
-    Vec3 M = history_to_current_frame(s.M, k);
-    const Vec3 M_old = M;
-    // M^k += −k_r Δθ_r, Δθ_r = ω_rel,t Δt
-    M += (-k_r * k.dt) * k.w_rel_t;
-    const Vec3 M_trial = M;
-    const double m2 = norm2(M);
-    const bool slip = m2 > M_m * M_m;
-    // At the limit the spring torque is scaled back to |M| = M_m: scale = M_m/|M| there, else 1,
-    // written as min(1, M_m/|M|) (the same number on both sides; 0/0 gives 1) because GCC turns
-    // `slip ? a : 1.0` times M into two conditional stores, which stop the vectorisation of the
-    // solver's contact loop
-    const double m_len = std::sqrt(m2);
-    const double scale = std::min(1.0, M_m / m_len);
-    M = scale * M;
+    // M^k += −k_r Δθ_r, Δθ_r = ω_rel,t Δt, capped at M_m (law.hpp: branch-free and stored once;
+    // in-place updates of the history blocked GCC's vectorisation of the solver's contact loop,
+    // "compilation time alias")
+    const CappedSpringStep sp = capped_rotational_spring(history_to_current_frame(s.M, k), k.w_rel_t, k_r, M_m, k.dt);
+    const Vec3 M = sp.M;
     s.M = M;
-    // mean spring torque × slip rotation, (M_old + M)·(M_trial − M)/(2 k_r): the trapezoidal
-    // booking of law.hpp's slider (exactly 0 below the limit, where M = M_trial)
-    // (a step that reverses the spring, M_old·M_trial < 0, books the energy the cap removes)
-    const double slip_work = dot(M_old, M_trial) >= 0.0 ? dot(M_old + M, M_trial - M) : norm2(M_trial) - norm2(M);
-    const double slip_energy = k_r > 0.0 ? slip_work / (2.0 * k_r) : 0.0;
-    out.slipping = slip;
+    out.slipping = sp.slipping;
     // C_r = η_r 2 sqrt(I_r k_r), times f at full mobilisation
     const double C_r = p.eta_r * 2.0 * std::sqrt(k.I_r * k_r) * (out.slipping ? p.f : 1.0);
     // q_i = M^k − C_r ω_rel,t
     out.torque_i = M - C_r * k.w_rel_t;
     out.torque_j = -out.torque_i;
-    out.stored_energy = k_r > 0.0 ? norm2(M) / (2.0 * k_r) : 0.0;
-    out.power_dissipated = C_r * norm2(k.w_rel_t) + (k.dt > 0.0 ? slip_energy / k.dt : 0.0);
+    out.stored_energy = sp.stored_energy;
+    out.power_dissipated = C_r * norm2(k.w_rel_t) + (k.dt > 0.0 ? sp.slip_energy / k.dt : 0.0);
     // the spring is capped at M_m; the dashpot adds C_r |ω_rel,t| on top
     out.max_torque = M_m + C_r * norm(k.w_rel_t);
     return out;

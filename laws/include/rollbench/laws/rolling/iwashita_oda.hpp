@@ -83,31 +83,15 @@ struct IwashitaOda {
     const double K_r = 2.0 * r * N * p.J_n;
     // slip threshold α r N
     const double M_max = p.alpha * r * N;
-    // worked on in a local and stored once, branch-free (stick and slip both evaluated), so that
-    // the solver's contact loop vectorises (epsd.hpp: in-place history updates and a
-    // `slip ? a : 1.0` scale both stop GCC's vectorisation)
-    Vec3 M = history_to_current_frame(s.M, k);
-    const Vec3 M_old = M;
-    // M += −K_r Δθ_r
-    M += (-K_r * k.dt) * k.w_rel_t;
-    const Vec3 M_trial = M;
-    const double m2 = norm2(M);
-    const bool slip = m2 > M_max * M_max;
-    // at the limit |M| = α r N: scale = M_max/|M| there, else 1, as min(1, M_max/|M|) (0/0 gives
-    // 1: a zero moment stays zero; with N = 0 every moment goes to zero)
-    const double scale = std::min(1.0, M_max / std::sqrt(m2));
-    M = scale * M;
-    s.M = M;
-    // mean spring torque × slip rotation (the trapezoidal booking of law.hpp's slider; exactly 0
-    // below the limit, where M = M_trial); a step that reverses the spring, M_old·M_trial < 0,
-    // books the energy the cap removes
-    const double w = dot(M_old, M_trial) >= 0.0 ? dot(M_old + M, M_trial - M) : norm2(M_trial) - norm2(M);
-    const double slip_energy = K_r > 0.0 ? w / (2.0 * K_r) : 0.0;
-    out.slipping = slip;
-    out.torque_i = M;
-    out.torque_j = -M;
-    out.stored_energy = K_r > 0.0 ? norm2(M) / (2.0 * K_r) : 0.0;
-    out.power_dissipated = k.dt > 0.0 ? slip_energy / k.dt : 0.0;
+    // M += −K_r Δθ_r, capped at α r N (law.hpp: branch-free, stored once, so that the solver's
+    // contact loop vectorises)
+    const CappedSpringStep sp = capped_rotational_spring(history_to_current_frame(s.M, k), k.w_rel_t, K_r, M_max, k.dt);
+    s.M = sp.M;
+    out.slipping = sp.slipping;
+    out.torque_i = sp.M;
+    out.torque_j = -sp.M;
+    out.stored_energy = sp.stored_energy;
+    out.power_dissipated = k.dt > 0.0 ? sp.slip_energy / k.dt : 0.0;
     out.max_torque = M_max;
     return out;
   }
