@@ -114,6 +114,53 @@ LinearFit fit_line(const std::vector<double>& x, const std::vector<double>& y, c
   return f;
 }
 
+namespace {
+
+// E and ν from the slopes s1 = dσ1/dε1, s3 = dσ3/dε1, r = dε3/dε1 (BiaxialSummary), with the
+// delta-method standard errors: the three slopes share x, so cov(b_a, b_b) = Σ e_a e_b/(n − 2)/Sxx
+// with e the fits' residuals.
+struct ElasticInversion {
+  double E = 0, nu = 0, E_se = 0, nu_se = 0, denominator = 0;
+};
+ElasticInversion invert_elastic_slopes(const std::vector<double>& x, const std::array<const LinearFit*, 3>& f,
+                                       const std::array<const std::vector<double>*, 3>& y) {
+  ElasticInversion out;
+  const double b1 = f[0]->slope, b3 = f[1]->slope, r = f[2]->slope;
+  const double D = b1 - r * b3, N = b3 - r * b1;
+  out.denominator = D;
+  if (!(std::abs(D) > 0)) return out;
+  out.nu = N / D;
+  out.E = b1 - out.nu * b3;
+  // ∂ν/∂(b1, b3, r), then ∂E/∂(b1, b3, r) = (1, −ν, 0) − b3 ∂ν/∂(·)
+  const std::array<double, 3> gn{(-r * D - N) / (D * D), (D + r * N) / (D * D), (-b1 * D + b3 * N) / (D * D)};
+  const std::array<double, 3> gE{1.0 - b3 * gn[0], -out.nu - b3 * gn[1], -b3 * gn[2]};
+  const std::size_t n = x.size();
+  double mx = 0;
+  for (double v : x) mx += v;
+  mx /= static_cast<double>(n);
+  double sxx = 0;
+  for (double v : x) sxx += (v - mx) * (v - mx);
+  std::array<std::array<double, 3>, 3> C{};
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<double, 3> e{};
+    for (int a = 0; a < 3; ++a) e[a] = (*y[a])[i] - f[a]->intercept - f[a]->slope * x[i];
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) C[a][b] += e[a] * e[b];
+  }
+  double vE = 0, vn = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      const double c = C[a][b] / static_cast<double>(n - 2) / sxx;
+      vE += gE[a] * c * gE[b];
+      vn += gn[a] * c * gn[b];
+    }
+  out.E_se = std::sqrt(std::max(vE, 0.0));
+  out.nu_se = std::sqrt(std::max(vn, 0.0));
+  return out;
+}
+
+}  // namespace
+
 BiaxialSummary summarise_biaxial(const std::vector<BiaxialPoint>& c, const BiaxialAnalysisOptions& o) {
   validate_options(o);
   validate_curve(c, o);
@@ -157,24 +204,34 @@ BiaxialSummary summarise_biaxial(const std::vector<BiaxialPoint>& c, const Biaxi
 
   // initial slopes over ε1 ∈ [ε1_0, ε1_0 + eps_fit]
   {
-    std::vector<double> x, q, minus_e3;
+    std::vector<double> x, q, minus_e3, s1, s3, e3;
     for (const auto& p : c)
       if (p.eps1 <= e0 + o.eps_fit) {
         x.push_back(p.eps1);
         q.push_back(p.sigma1 - p.sigma3);
         minus_e3.push_back(-p.eps3);
+        s1.push_back(p.sigma1);
+        s3.push_back(p.sigma3);
+        e3.push_back(p.eps3);
       }
     if (x.size() < o.min_fit_points)
       fail("option eps_fit = " + num(o.eps_fit) + ": eps1 in [" + num(e0) + ", " + num(e0 + o.eps_fit) + "] holds " +
            std::to_string(x.size()) + " rows; at least min_fit_points = " + std::to_string(o.min_fit_points) +
            " are needed (a larger eps_fit or a finer curve)");
-    // E = d(σ1 − σ3)/dε1, ν = −dε3/dε1 at constant σ3
+    // the constant-σ3 readings: E = d(σ1 − σ3)/dε1, ν = −dε3/dε1
     s.young_fit = fit_line(x, q, "Young's modulus (sigma1 - sigma3 against eps1)");
     s.poisson_fit = fit_line(x, minus_e3, "Poisson's ratio (-eps3 against eps1)");
-    s.young_modulus = s.young_fit.slope;
-    s.young_modulus_se = s.young_fit.slope_se;
-    s.poisson_ratio = s.poisson_fit.slope;
-    s.poisson_ratio_se = s.poisson_fit.slope_se;
+    s.sigma3_fit = fit_line(x, s3, "sigma3 against eps1");
+    const LinearFit f1 = fit_line(x, s1, "sigma1 against eps1");
+    const LinearFit fe = fit_line(x, e3, "eps3 against eps1");
+    const ElasticInversion inv = invert_elastic_slopes(x, {&f1, &s.sigma3_fit, &fe}, {&s1, &s3, &e3});
+    if (!(std::abs(inv.denominator) > 0))
+      fail("option eps_fit = " + num(o.eps_fit) + ": the slopes dsigma1/deps1 = " + num(f1.slope) + ", dsigma3/deps1 = " +
+           num(s.sigma3_fit.slope) + ", deps3/deps1 = " + num(fe.slope) + " give no elastic inversion (s1 - r s3 = 0)");
+    s.young_modulus = inv.E;
+    s.young_modulus_se = inv.E_se;
+    s.poisson_ratio = inv.nu;
+    s.poisson_ratio_se = inv.nu_se;
   }
 
   // dilation: the steepest full window of width dilation_window in ε1. The windows' slopes from

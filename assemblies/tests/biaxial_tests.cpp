@@ -102,13 +102,38 @@ TEST(BiaxialCurve, ClosedFormCurveGivesModulusPoissonFrictionAndDilation) {
   EXPECT_NEAR(s.dilation_at_peak_deg, cv.psi_deg, 1e-3);
 }
 
-TEST(BiaxialCurve, DefaultElasticWindowHasTheBiasItsClosedFormPredicts) {
-  // eps_fit = 1e-3 (the default): E_fit = E (1 − a L) = E (1 − 0.025), to a b L³ = 1.6e-5
+TEST(BiaxialCurve, ElasticWindowHasTheBiasItsClosedFormPredicts) {
+  // eps_fit = 1e-3: E_fit = E (1 − a L) = E (1 − 0.025), to a b L³ = 1.6e-5
   const Curve cv;
-  const BiaxialSummary s = summarise_biaxial(cv.rows());
+  BiaxialAnalysisOptions o;
+  o.eps_fit = 1e-3;
+  const BiaxialSummary s = summarise_biaxial(cv.rows(), o);
   EXPECT_EQ(s.young_fit.n, 101u);
   EXPECT_NEAR(s.young_modulus / (cv.E * (1 - cv.a() * 1e-3)), 1.0, 5e-5);
   EXPECT_NEAR(s.poisson_ratio, cv.nu, 1e-5);
+}
+
+TEST(BiaxialCurve, ElasticInversionRecoversModuliWhenSigma3Drifts) {
+  // A lagging servo: σ3 rises with σ1, dσ3 = κ dσ1. Exact 2D isotropic elasticity in increments
+  // (dε1 = (dσ1 − ν dσ3)/E, dε3 = (dσ3 − ν dσ1)/E) along that path: dσ1/dε1 = S = E/(1 − ν κ),
+  // dε3/dε1 = S (κ − ν)/E. The inversion gives E and ν back (to rounding); the constant-σ3
+  // readings are off by the closed-form amounts: d(σ1 − σ3)/dε1 = S (1 − κ), −dε3/dε1 = S (ν − κ)/E.
+  const double E = 1.5e7, nu = 0.25, kappa = 0.08, sigma0 = 1e5;
+  const double S = E / (1 - nu * kappa);
+  std::vector<BiaxialPoint> rows;
+  for (int k = 0; k <= 2000; ++k) {  // to ε1 = 0.02: the dilation measure needs one 0.01 window
+    const double e = k / 1e5;
+    rows.push_back({e, S * (kappa - nu) / E * e, sigma0 + S * e, sigma0 + kappa * S * e});
+  }
+  BiaxialAnalysisOptions o;
+  o.eps_fit = 2e-3;
+  const BiaxialSummary s = summarise_biaxial(rows, o);
+  EXPECT_NEAR(s.young_modulus / E, 1.0, 1e-9);  // a linear curve: the fits are exact to rounding
+  EXPECT_NEAR(s.poisson_ratio, nu, 1e-9);
+  EXPECT_NEAR(s.young_modulus_se / E, 0.0, 1e-9);
+  EXPECT_NEAR(s.young_fit.slope / (S * (1 - kappa)), 1.0, 1e-9);     // 6.1 % below E here
+  EXPECT_NEAR(s.poisson_fit.slope, S * (nu - kappa) / E, 1e-9);      // 0.171, not 0.25
+  EXPECT_NEAR(s.sigma3_fit.slope / (kappa * S), 1.0, 1e-9);
 }
 
 TEST(BiaxialCurve, NoisyCurveGivesSlopesWithinTheirStandardErrors) {
@@ -121,7 +146,9 @@ TEST(BiaxialCurve, NoisyCurveGivesSlopesWithinTheirStandardErrors) {
     r.sigma1 += nq(rng);
     r.eps3 += ne(rng);
   }
-  const BiaxialSummary s = summarise_biaxial(rows);  // eps_fit = 1e-3: 101 rows
+  BiaxialAnalysisOptions o;
+  o.eps_fit = 1e-3;  // 101 rows
+  const BiaxialSummary s = summarise_biaxial(rows, o);
   // the noise-free slope over [0, L]: E (1 − a L) to a b L³ = 1.6e-5 relative
   const double L = 1e-3, E_expected = cv.E * (1 - cv.a() * L);
   // the standard error of an OLS slope: sd / sqrt(Σ (x − x̄)²), 101 points of spacing h:

@@ -40,10 +40,11 @@ struct BiaxialPoint {
 };
 
 struct BiaxialAnalysisOptions {
-  // E and ν: least squares over ε1 ∈ [ε1_0, ε1_0 + eps_fit] (ε1_0 the first row). 1e-3 (0.1 %)
-  // keeps the fit in the near-linear start: with seed 001's E/K_n ≈ 0.3 and σ3/K_n ≈ 2e-3 the
-  // deviator there is ~15 % of its peak (docs/biaxial.md §2.3).
-  double eps_fit = 1e-3;
+  // E and ν: least squares over ε1 ∈ [ε1_0, ε1_0 + eps_fit] (ε1_0 the first row). 3e-3 (0.3 %):
+  // measured on the paper preset (docs/biaxial.md §2.3), the platens' start rings with a period
+  // of ≈ 8e-4 in ε1 and a 1e-3 window holds 5–6 of its rows (se(E)/K_n ≈ 0.26); 3e-3 spans about
+  // four periods. There is no linear part: the slopes depend on the window (stated there).
+  double eps_fit = 3e-3;
   // Residual friction: the mean of (σ1 − σ3)/(σ1 + σ3) over the last residual_fraction of the
   // ε1 range.
   double residual_fraction = 0.2;
@@ -80,13 +81,19 @@ struct BiaxialSummary {
   double eps1_at_dilation = 0;        // centre of that window in ε1
   double dilation_at_peak_deg = 0;    // the same slope over the window centred on the peak deviator
   double dilation_at_peak_se_deg = 0;
-  // Initial slopes at constant σ3 (2D elasticity: ε1 = (σ1 − ν σ3)/E, ε3 = (σ3 − ν σ1)/E, so
-  // with σ3 held E = d(σ1 − σ3)/dε1 and ν = −dε3/dε1).
+  // Initial moduli. 2D isotropic elasticity in increments, dε1 = (dσ1 − ν dσ3)/E and
+  // dε3 = (dσ3 − ν dσ1)/E, inverted with the least-squares slopes s1 = dσ1/dε1, s3 = dσ3/dε1 and
+  // r = dε3/dε1 over the window: ν = (s3 − r s1)/(s1 − r s3), E = s1 − ν s3. With σ3 held
+  // (s3 = 0) these are E = d(σ1 − σ3)/dε1 and ν = −dε3/dε1; a servo that lets σ3 drift (it lags
+  // at the start of the shear) biases those two, not the inversion. Standard errors by the delta
+  // method from the three slopes' covariance (their residuals are correlated).
   double young_modulus = 0;  // N/m (2D)
   double young_modulus_se = 0;
   double poisson_ratio = 0;
   double poisson_ratio_se = 0;
-  LinearFit young_fit, poisson_fit;  // x = ε1; y = σ1 − σ3, resp. −ε3
+  // the constant-σ3 readings over the same window: x = ε1; y = σ1 − σ3, resp. −ε3; and σ3's own
+  // slope (0 for a perfect servo)
+  LinearFit young_fit, poisson_fit, sigma3_fit;
 };
 
 // InputError (naming the row, the field and the value) on fewer rows than the fits need,
