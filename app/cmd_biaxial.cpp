@@ -62,7 +62,7 @@ json seed001_wall_model() {
               {"rolling_params", {{"alpha", 0.0}, {"J_n", 0.5}}}};
 }
 
-// Another rolling law at Iwashita–Oda's strength α (`--law`, docs/biaxial.md §8.5). IO's limit is
+// Another rolling law at Iwashita–Oda's strength α (`--law`, docs/biaxial.md §8.6). IO's limit is
 // α r N with r = 2 R_i R_j/(R_i + R_j) = 2 R* (undeformed radii), so μ_r = 2α gives every contact
 // the same maximum torque μ_r R* N in a law matched through its with_strength (traits.hpp). A law
 // whose angular stiffness is free gets IO's, 2 r N J_n, at the reference contact: two disks of
@@ -477,7 +477,7 @@ void write_table(const fs::path& out) {
   std::string laws;
   for (const auto& l : rolling_laws) laws += (laws.empty() ? "" : ", ") + l;
   if (!(rolling_laws.size() == 1 && *rolling_laws.begin() == "iwashita_oda"))
-    md = "Rolling law: " + laws + ", at Iwashita–Oda's strength α (μ_r = 2α, docs/biaxial.md §8.5); seed 001's values are "
+    md = "Rolling law: " + laws + ", at Iwashita–Oda's strength α (μ_r = 2α, docs/biaxial.md §8.6); seed 001's values are "
          "Iwashita–Oda's.\n\n" + md;
   write_file_atomic((out / "table.csv").string(), csv);
   write_file_atomic((out / "table.md").string(), md);
@@ -593,7 +593,7 @@ void run(const Options& o) {
       throw ra::InputError("biaxial: --out '" + out.string() + "' is not a folder; --tables-only needs a finished sweep's folder");
     for (double a : alphas)
       for (int k = 0; k < packings; ++k)
-        if (const fs::path dir = cases / alpha_name(a) / ("p" + std::to_string(k)); finished(dir))
+        if (const fs::path dir = cases / alpha_name(a) / ("p" + std::to_string(k)); finished(dir) && !fs::exists(dir / "fields.png"))
           if (const std::string note = plot_fields(dir); !note.empty() && !o.quiet)
             std::cerr << "rollbench biaxial: " << dir.string() << ": " << note << "\n";
     write_table(cases);
@@ -702,9 +702,10 @@ void add_biaxial_command(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "OpenMP threads per case")->check(CLI::Range(1, 4096));
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
   cmd->add_option("--law", o->law,
-                  "run the alpha list with this rolling law at Iwashita-Oda's strength (mu_r = 2 alpha; docs/biaxial.md 8.5)");
+                  "run the alpha list with this rolling law at Iwashita-Oda's strength (mu_r = 2 alpha; docs/biaxial.md 8.6)");
   cmd->add_flag("--tables-only", o->tables_only,
-                "run nothing: rewrite table.md/csv of --out from its finished cases (their curves re-analysed)");
+                "run nothing: rewrite table.md/csv of --out from its finished cases (their curves re-analysed) and draw the "
+                "missing fields.png");
   cmd->callback([o] { run(*o); });
 }
 

@@ -65,7 +65,7 @@ cmp -s before.csv out/alpha_0/p0/curve.csv || fail "a finished case was recomput
 grep -q "finished before (reused)" rerun2.log || { cat rerun2.log; fail "the second run does not say it reused the cases"; }
 
 cp out/table.md table_run.md
-rm out/table.md out/alpha_0/p0/fields.png 2>/dev/null || true
+rm out/table.md out/alpha_0/p0/fields.png 2>/dev/null || true  # a missing picture is drawn again
 "$RB" biaxial --config cfg.json --out out --tables-only --quiet >tables.log 2>&1 || { cat tables.log; fail "--tables-only failed"; }
 cmp -s table_run.md out/table.md || { diff table_run.md out/table.md; fail "--tables-only wrote another table than the run"; }
 if command -v gnuplot >/dev/null; then [[ -s out/alpha_0/p0/fields.png ]] || fail "fields.png not drawn"; fi

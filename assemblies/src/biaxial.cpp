@@ -32,7 +32,7 @@ const std::vector<FieldSpec<BiaxialConfig>>& BiaxialConfig::fields() {
       field("skin", &C::skin, "-", 0, 2, "Verlet skin, in mean diameters", true),
       field("servo_time", &C::servo_time, "s", 0, kInf, "lateral servo relaxation time; 0: max(10, W/d_mean) sqrt(m/k_n)"),
       field("servo_integral", &C::servo_integral, "-", 0, kInf,
-            "servo integral time in units of servo_time (4: critical damping; 0: proportional only)"),
+            "servo integral time in units of servo_time (0: proportional only; docs/biaxial.md 8.3)"),
       field("threads", &C::threads, "-", 1, kInf, "OpenMP threads"),
       field("snapshot_interval", &C::snapshot_interval, "-", 0, kInf, "axial strain between LAMMPS dumps; 0: none"),
       text_field("snapshot_path", &C::snapshot_path, "dump file (all snapshots appended; their contacts in <path>.contacts)"),

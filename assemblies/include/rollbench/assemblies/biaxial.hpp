@@ -38,7 +38,11 @@ struct BiaxialConfig {
   double dt = 0.0;           // > 0: explicit Δt, s (error above the stability estimate)
   double skin = 0.1;         // Verlet skin, in units of d̄
   double servo_time = 0.0;   // lateral servo's relaxation time τ_s, s; 0: max(10, W/d̄) sqrt(m̄/k_n)
-  double servo_integral = 4.0;  // integral time in units of τ_s (driver.hpp Servo); 0: proportional only
+  // integral time in units of τ_s (driver.hpp Servo); 0: proportional only. 1: on the paper
+  // preset (α = 0.1, to ε1 = 0.03) the pre-peak bias of σ3 was +5.5 % at 4 (the critical damping
+  // of a plant of gain 1: the sample behind soft walls has less), +1.4 % at 1, +0.8 % at 0.5 with
+  // twice the sign changes (docs/biaxial.md §8.3)
+  double servo_integral = 1.0;
   int threads = 1;
   double snapshot_interval = 0.0;  // axial strain between LAMMPS dumps; 0: none
   std::string snapshot_path;       // dump file (its contacts in <path>.contacts, fabric.hpp)
