@@ -8,7 +8,8 @@ n packings, two inertial numbers) and writes trend.csv and trend.md next to this
   ratio tau/P and the solid fraction (curve.csv; void ratio e = 1/phi - 1) and of the
   micro-structure (fabric.csv: q/p of the contacts and its stress-force-fabric estimate,
   anisotropies, coordination, rattlers, friction and rolling mobilisation, strong-network
-  fraction, Gini coefficient, the normal-force tail fits);
+  fraction, Gini coefficient, the normal-force tail fits and the exponential fit's r^2 minus the
+  Gaussian's);
 - per (mu_r, I), the mean over the packings and its standard error (sample sd / sqrt(n));
 - per quantity, the slope of a straight line through the packing means at I = the lowest rate
   against mu_r on [0, 0.6] (seed 003 reports its trends as linear there), with its standard
@@ -44,6 +45,7 @@ QUANTITIES = [
     ("gini", "fabric", "Gini coefficient of f_n"),
     ("tail_exp_r2", "fabric", "r^2 of the exponential tail"),
     ("tail_gauss_r2", "fabric", "r^2 of the Gaussian tail"),
+    ("tail_exp_advantage", "derived", "r^2 of the exponential tail minus that of the Gaussian"),
 ]
 
 # Seed 003's statements (Wu et al. 2019, sections 4-6 and conclusions), with the sign of the
@@ -58,7 +60,8 @@ SEED = {
     "friction_mobilisation": (+1, "increases with mu_r; at the critical state nearly the same above mu_r = 0.1 (Fig. 7b)"),
     "strong_fraction": (-1, "the proportion of strong contacts decreases towards a steady value (Fig. 8a)"),
     "gini": (+1, "increases with mu_r, about constant above 0.6 (Fig. 12b)"),
-    "tail_exp_r2": (0, "the exponential tail turns towards a Gaussian as mu_r decreases (Fig. 11)"),
+    "tail_exp_advantage": (+1, "the exponential tail turns towards a Gaussian as mu_r decreases (Fig. 11): the exponential "
+                               "fit's advantage shrinks as mu_r decreases"),
 }
 
 
@@ -80,6 +83,7 @@ def steady_means(case_dir, steady_from):
         if src == "fabric":
             vals = [float(r[name]) for r in fabric if r[name] not in ("nan", "")]
             out[name] = statistics.fmean(vals) if vals else math.nan
+    out["tail_exp_advantage"] = out["tail_exp_r2"] - out["tail_gauss_r2"]
     return out
 
 
