@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Seed 001's alpha table (issue 13 part 1): the paper preset of `rollbench biaxial` (6,556 disks,
 # Iwashita-Oda alpha in {0, 0.001, 0.01, 0.1, 0.2, 0.5, 1}, mu = 0.6, sigma3 = 1 MPa, 3 packings),
-# then the quasi-static check (alpha = 0 and 1, packing 0, at half the inertial number), then the
+# then the quasi-static check (alpha = 0 and 1, three packings, at half the inertial number), then the
 # same samples through Model 5 (luding_spring) and EPSD at Iwashita-Oda's strength (--law, mu_r =
 # 2 alpha, alpha 0.1 and 0.5; docs/biaxial.md 8.6).
 # Resumable across sessions and machines: a finished case (its result.json) is never recomputed,
@@ -49,7 +49,7 @@ echo "- $(date -u +%FT%TZ): results/seed001/run.sh started ($jobs jobs) at commi
 # sample is prepared by the first case that needs it)
 {
   for a in 0 1 0.1 0.01 0.2 0.5 0.001; do for k in 0 1 2; do echo "$a $k paper"; done; done
-  for a in 0 1; do echo "$a 0 rate_half --inertial-number 1.25e-4"; done
+  for a in 0 1; do for k in 0 1 2; do echo "$a $k rate_half --inertial-number 1.25e-4"; done; done
   for a in 0.1 0.5; do for k in 0 1 2; do for law in luding_spring epsd; do echo "$a $k paper --law $law"; done; done; done
 } | xargs -P "$jobs" -L 1 bash -c 'one_case "$@"' _
 echo "- $(date -u +%FT%TZ): results/seed001/run.sh ended" >>"$here/RUN.md"
