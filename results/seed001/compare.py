@@ -12,8 +12,8 @@ and writes compare.md and compare.csv next to this script: per alpha the mean ov
 and its standard error (sample sd / sqrt(n)), then every statement of seed 001 (Mohamed &
 Gutierrez 2010, sections 4-6 and conclusions; the figure each number is read from is named)
 with the measured figure, the criterion it is judged by, and the verdict. The criteria are
-written beside each verdict; they are chosen before reading the figures, from the precision the
-seed's own wording carries ("about 27 deg" read off a figure: 1.5 deg), never fitted to them.
+written beside each verdict; they follow the precision the seed's own wording carries ("about
+27 deg" read off a figure: 1.5 deg), and are not fitted to the figures measured here.
 
 Verdicts: "reproduced", "not reproduced" (the measured figure contradicts the statement by the
 stated criterion), "within error only" (a value "about X" missed by more than the criterion but
