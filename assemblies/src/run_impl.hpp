@@ -20,43 +20,60 @@ namespace rollbench::assemblies {
 namespace detail {
 
 
-// ---- binary checkpoint helpers (raw bytes of trivially copyable data)
-template <class T>
-void put(std::ostream& o, const T& v) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  o.write(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-template <class T>
-void put_vec(std::ostream& o, const std::vector<T>& v) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  put(o, static_cast<std::uint64_t>(v.size()));
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
-}
-template <class T>
-void get(std::istream& in, T& v) {
-  in.read(reinterpret_cast<char*>(&v), sizeof(T));
-}
-template <class T>
-void get_vec(std::istream& in, std::vector<T>& v) {
-  std::uint64_t n = 0;
-  get(in, n);
-  if (!in || n > (1ull << 34)) throw std::runtime_error("a section length is unreadable or beyond 2^34");
-  // a length the file cannot hold is corruption, not an allocation to attempt
-  const auto here = in.tellg();
-  in.seekg(0, std::ios::end);
-  const auto left = static_cast<std::uint64_t>(in.tellg() - here);
-  in.seekg(here);
-  if (n * sizeof(T) > left) throw std::runtime_error("a section says " + std::to_string(n) + " elements, more than the file holds");
-  v.resize(n);
-  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-}
+// ---- binary checkpoint archives (raw bytes of trivially copyable data)
+//
+// A checkpoint's state is listed once, in checkpoint_fields() below; writing and reading walk
+// the same list with one of these two archives, so a field written is always a field read.
+struct CheckpointWriter {
+  std::ostream& o;
+  template <class T>
+  void one(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    o.write(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void one(const std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    one(static_cast<std::uint64_t>(v.size()));
+    o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+  }
+  template <class... T>
+  void operator()(const T&... v) { (one(v), ...); }
+};
+
+struct CheckpointReader {
+  std::istream& in;
+  template <class T>
+  void one(T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    in.read(reinterpret_cast<char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void one(std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    std::uint64_t n = 0;
+    one(n);
+    if (!in || n > (1ull << 34)) throw std::runtime_error("a section length is unreadable or beyond 2^34");
+    // a length the file cannot hold is corruption, not an allocation to attempt
+    const auto here = in.tellg();
+    in.seekg(0, std::ios::end);
+    const auto left = static_cast<std::uint64_t>(in.tellg() - here);
+    in.seekg(here);
+    if (n * sizeof(T) > left) throw std::runtime_error("a section says " + std::to_string(n) + " elements, more than the file holds");
+    v.resize(n);
+    in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+  }
+  template <class... T>
+  void operator()(T&... v) { (one(v), ...); }
+};
+
 inline void put_str(std::ostream& o, const std::string& s) {
-  put(o, static_cast<std::uint64_t>(s.size()));
+  CheckpointWriter{o}(static_cast<std::uint64_t>(s.size()));
   o.write(s.data(), static_cast<std::streamsize>(s.size()));
 }
 inline std::string get_str(std::istream& in) {
   std::uint64_t n = 0;
-  get(in, n);
+  CheckpointReader{in}(n);
   if (!in || n > (1u << 20)) throw std::runtime_error("the case key's length is unreadable or beyond 2^20");
   std::string s(n, '\0');
   in.read(s.data(), static_cast<std::streamsize>(n));
@@ -85,7 +102,22 @@ struct RunState {
   std::vector<FabricCurveRow> fabric;  // one per row when the case asks for them (fabric_curves)
 };
 
-// Checkpoint format 07: "RBCKPT07", the case key, the state (put/put_vec above), "END", then
+// Everything a checkpoint holds, in file order: the engine's clock, box, pair list, histories,
+// wall contacts and ledger, then the run's own state. E and RS are Engine<DIM, Model> and RunState,
+// const when writing. The order is format 08's: changing it changes the format.
+template <class Archive, class E, class RS>
+void checkpoint_fields(Archive& ar, E& e, RS& rs) {
+  ar(e.step_count, e.time, e.strain, e.lees_offset, e.shear_rate, e.wall_vel, e.lo, e.L);
+  ar(e.strain_since_build, e.stretch_since_build, e.rebuilds, e.r_cut);
+  ar(e.diss_total, e.ext_work, e.remap_work, e.contact_steps, e.pair_steps, e.last);
+  ar(e.x, e.v, e.w, e.f, e.t, e.R, e.m, e.inv_m, e.I, e.inv_I, e.rho, e.id, e.x0);
+  ar(e.pi, e.pj, e.hist, e.touch, e.inc_start, e.inc);
+  for (int w = 0; w < 4; ++w) ar(e.wall_hist[w], e.wall_touch[w]);
+  ar(e.wall_near, e.wall_near_list, e.wall_build);
+  ar(rs.E0, rs.V0, rs.servo_integral, rs.contact_sum, rs.contact_samples, rs.rows, rs.fabric);
+}
+
+// Checkpoint format 08: "RBCKPT08", the case key, the state (checkpoint_fields above), "END", then
 // the FNV-1a 64 checksum (util/checksum.hpp) of every byte before it. A checkpoint is read only
 // when its checksum matches and its contents are consistent with the case's sample (lengths N,
 // pair indices < N, finite positions, velocities and ledger); otherwise it is an InputError
@@ -93,21 +125,10 @@ struct RunState {
 template <int DIM, class Model>
 void write_checkpoint(const Engine<DIM, Model>& e, const RunState& rs, const std::string& key, const std::string& path) {
   std::ostringstream o(std::ios::binary);
-  o.write("RBCKPT07", 8);
+  o.write("RBCKPT08", 8);
   put_str(o, key);
-  put(o, e.step_count); put(o, e.time); put(o, e.strain); put(o, e.lees_offset); put(o, e.shear_rate);
-  put(o, e.wall_vel); put(o, e.lo); put(o, e.L);
-  put(o, e.strain_since_build); put(o, e.stretch_since_build); put(o, e.rebuilds); put(o, e.r_cut);
-  put(o, e.diss_total); put(o, e.ext_work); put(o, e.remap_work); put(o, e.contact_steps); put(o, e.pair_steps); put(o, e.last);
-  put_vec(o, e.x); put_vec(o, e.v); put_vec(o, e.w); put_vec(o, e.f); put_vec(o, e.t);
-  put_vec(o, e.R); put_vec(o, e.m); put_vec(o, e.inv_m); put_vec(o, e.I); put_vec(o, e.inv_I); put_vec(o, e.rho);
-  put_vec(o, e.id); put_vec(o, e.x0);
-  put_vec(o, e.pi); put_vec(o, e.pj); put_vec(o, e.hist); put_vec(o, e.touch); put_vec(o, e.inc_start); put_vec(o, e.inc);
-  for (int w = 0; w < 4; ++w) { put_vec(o, e.wall_hist[w]); put_vec(o, e.wall_touch[w]); }
-  put_vec(o, e.wall_near); put_vec(o, e.wall_near_list); put(o, e.wall_build);
-  put(o, rs.E0); put(o, rs.V0); put(o, rs.servo_integral); put(o, rs.contact_sum); put(o, rs.contact_samples);
-  put_vec(o, rs.rows);
-  put_vec(o, rs.fabric);
+  CheckpointWriter ar{o};
+  checkpoint_fields(ar, e, rs);
   o.write("END", 3);
   std::string bytes = o.str();
   const std::uint64_t sum = fnv1a64(bytes);
@@ -180,9 +201,9 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
   all << file.rdbuf();
   std::string bytes = all.str();
   if (bytes.size() < 8 || bytes.compare(0, 6, "RBCKPT") != 0) throw InputError("'" + path + "' is not a rollbench checkpoint");
-  if (bytes.compare(0, 8, "RBCKPT07") != 0)
+  if (bytes.compare(0, 8, "RBCKPT08") != 0)
     throw InputError("checkpoint '" + path + "' has format " + bytes.substr(6, 2) +
-                     "; this rollbench reads format 07 only: delete the file to run the case from its start");
+                     "; this rollbench reads format 08 only: delete the file to run the case from its start");
   std::uint64_t stored = 0;
   if (bytes.size() < 8 + 8 + 3 + sizeof stored) throw InputError("checkpoint '" + path + "' is truncated (" + std::to_string(bytes.size()) + " bytes)");
   std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
@@ -200,19 +221,8 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
     const std::string k = get_str(in);
     if (k != key)
       throw InputError("checkpoint '" + path + "' belongs to another case (" + k + "), not to this one (" + key + ")");
-    get(in, e.step_count); get(in, e.time); get(in, e.strain); get(in, e.lees_offset); get(in, e.shear_rate);
-    get(in, e.wall_vel); get(in, e.lo); get(in, e.L);
-    get(in, e.strain_since_build); get(in, e.stretch_since_build); get(in, e.rebuilds); get(in, e.r_cut);
-    get(in, e.diss_total); get(in, e.ext_work); get(in, e.remap_work); get(in, e.contact_steps); get(in, e.pair_steps); get(in, e.last);
-    get_vec(in, e.x); get_vec(in, e.v); get_vec(in, e.w); get_vec(in, e.f); get_vec(in, e.t);
-    get_vec(in, e.R); get_vec(in, e.m); get_vec(in, e.inv_m); get_vec(in, e.I); get_vec(in, e.inv_I); get_vec(in, e.rho);
-    get_vec(in, e.id); get_vec(in, e.x0);
-    get_vec(in, e.pi); get_vec(in, e.pj); get_vec(in, e.hist); get_vec(in, e.touch); get_vec(in, e.inc_start); get_vec(in, e.inc);
-    for (int w = 0; w < 4; ++w) { get_vec(in, e.wall_hist[w]); get_vec(in, e.wall_touch[w]); }
-    get_vec(in, e.wall_near); get_vec(in, e.wall_near_list); get(in, e.wall_build);
-    get(in, rs.E0); get(in, rs.V0); get(in, rs.servo_integral); get(in, rs.contact_sum); get(in, rs.contact_samples);
-    get_vec(in, rs.rows);
-    get_vec(in, rs.fabric);
+    CheckpointReader ar{in};
+    checkpoint_fields(ar, e, rs);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& x) {

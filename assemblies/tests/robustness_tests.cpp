@@ -2,13 +2,15 @@
 // A checkpoint and a sample file with one byte changed at any of many offsets, or cut short,
 // are an InputError naming the file — never a run that resumes with other numbers, never a
 // crash; the untouched files still load and resume (so the tests can fail both ways).
-// The checksum and the content checks: assemblies/src/run_impl.hpp (checkpoint, format 07),
+// The checksum and the content checks: assemblies/src/run_impl.hpp (checkpoint, format 08),
 // assemblies/src/sample.cpp (sample file, format 2); assemblies/README.md.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -128,6 +130,37 @@ TEST(RobustnessCheckpoint, EveryChangedByteIsAnError) {
   ASSERT_EQ(resumed.rows.size(), full.rows.size());
   EXPECT_EQ(resumed.rows.back().tau_over_p, full.rows.back().tau_over_p);
   std::printf("checkpoint of %zu bytes: %d of %d changed or cut copies refused\n", good.size(), errors, tried);
+}
+
+// A checkpoint is a function of the trajectory alone: the same case stopped at the same step
+// writes the same bytes, whatever the memory it was built in held before. (Before format 08 the
+// laws' empty history states left padding in every pair's history: 13 767 of 163 111 bytes of a
+// 400-disk checkpoint differed between two runs of one binary.) The heap is filled with a
+// pattern and released between the runs, so bytes the solver never writes would differ.
+TEST(RobustnessCheckpoint, SameStateSameBytes) {
+  CaseConfig c = shear();
+  c.stop_after_steps = 300;
+  std::string bytes[2];
+  for (int run = 0; run < 2; ++run) {
+    if (run == 1) {
+      std::vector<std::unique_ptr<unsigned char[]>> junk;
+      for (int k = 0; k < 64; ++k) {
+        junk.emplace_back(new unsigned char[1 << 16]);
+        std::memset(junk.back().get(), 0xa5, 1 << 16);
+      }
+    }
+    c.checkpoint_path = tmp_path("same" + std::to_string(run));
+    std::filesystem::remove(c.checkpoint_path);
+    ASSERT_EQ(run_case(sample(), c).status, CaseStatus::interrupted);
+    bytes[run] = read_all(c.checkpoint_path);
+    std::filesystem::remove(c.checkpoint_path);
+  }
+  ASSERT_GT(bytes[0].size(), 1000u);
+  ASSERT_EQ(bytes[0].size(), bytes[1].size());
+  std::size_t differ = 0, first = bytes[0].size();
+  for (std::size_t k = 0; k < bytes[0].size(); ++k)
+    if (bytes[0][k] != bytes[1][k]) first = std::min(first, k), ++differ;
+  EXPECT_EQ(differ, 0u) << differ << " of " << bytes[0].size() << " bytes differ, the first at offset " << first;
 }
 
 TEST(RobustnessSample, EveryChangedByteIsAnError) {

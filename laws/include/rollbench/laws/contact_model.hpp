@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <type_traits>
 #include <variant>
 
@@ -38,13 +39,22 @@ struct ContactModel {
   using Rolling = R;
   using Twisting = W;
 
+  // A law without history has an empty State; [[no_unique_address]] lets it take no bytes, so
+  // a contact's history is only its laws' real state (48 bytes for a tangential spring and a
+  // rolling spring, not 64) and holds no padding: the histories the solver streams every step
+  // are smaller, and a checkpoint's bytes are all defined.
   struct State {
-    typename N::State normal;
-    typename T::State tangential;
-    typename R::State rolling;
-    typename W::State twisting;
+    [[no_unique_address]] typename N::State normal;
+    [[no_unique_address]] typename T::State tangential;
+    [[no_unique_address]] typename R::State rolling;
+    [[no_unique_address]] typename W::State twisting;
   };
   static_assert(std::is_trivially_copyable_v<State>);
+  template <class S>
+  static constexpr std::size_t state_bytes = std::is_empty_v<S> ? 0 : sizeof(S);
+  static constexpr std::size_t history_bytes = state_bytes<typename N::State> + state_bytes<typename T::State> +
+                                               state_bytes<typename R::State> + state_bytes<typename W::State>;
+  static_assert(sizeof(State) == (history_bytes > 0 ? history_bytes : 1), "a contact's history holds padding");
 
   N normal;
   T tangential;
