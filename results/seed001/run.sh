@@ -3,7 +3,7 @@
 # Iwashita-Oda alpha in {0, 0.001, 0.01, 0.1, 0.2, 0.5, 1}, mu = 0.6, sigma3 = 1 MPa, 3 packings),
 # then the quasi-static check (alpha = 0 and 1, three packings, at half the inertial number), then the
 # same samples through Model 5 (luding_spring) and EPSD at Iwashita-Oda's strength (--law, mu_r =
-# 2 alpha, alpha 0.1 and 0.5; docs/biaxial.md 8.6).
+# 2 alpha, alpha 0.1 and 0.5; docs/biaxial.md 8.6), then packings 3-5 of the alpha table.
 # Resumable across sessions and machines: a finished case (its result.json) is never recomputed,
 # and this folder is committed after every finished case.
 #   results/seed001/run.sh               build, then run (or resume) every case
@@ -51,5 +51,8 @@ echo "- $(date -u +%FT%TZ): results/seed001/run.sh started ($jobs jobs) at commi
   for a in 0 1 0.1 0.01 0.2 0.5 0.001; do for k in 0 1 2; do echo "$a $k paper"; done; done
   for a in 0 1; do for k in 0 1 2; do echo "$a $k rate_half --inertial-number 1.25e-4"; done; done
   for a in 0.1 0.5; do for k in 0 1 2; do for law in luding_spring epsd; do echo "$a $k paper --law $law"; done; done; done
+  # three more packings of the alpha table (6 in all), for the band figures, which exist only where
+  # a packing's band is distinct
+  for a in 0 1 0.1 0.01 0.2 0.5 0.001; do for k in 3 4 5; do echo "$a $k paper --packings 6"; done; done
 } | xargs -P "$jobs" -L 1 bash -c 'one_case "$@"' _
 echo "- $(date -u +%FT%TZ): results/seed001/run.sh ended" >>"$here/RUN.md"
