@@ -29,6 +29,10 @@ cd "$repo"
 one_case() {  # ALPHA PACKING OUT [EXTRA OPTIONS...]
   local a=$1 k=$2 out=$3; shift 3
   local cmd="rollbench biaxial --preset paper --alpha $a --packing $k --out results/seed001/$out $* --quiet"
+  # a finished case is skipped here, without a line in RUN.md or a commit (rollbench would reuse it)
+  local dir="$here/$out" prev=""
+  for x in "$@"; do [[ $prev == --law ]] && dir="$dir/$x"; prev=$x; done
+  [[ -f "$dir/alpha_$a/p$k/result.json" ]] && return 0
   local t0; t0=$(date +%s)
   local rc=0
   # another folder (rate_half) starts from the paper preset's sample when it exists: the same file
