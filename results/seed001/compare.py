@@ -16,9 +16,10 @@ written beside each verdict; they follow the precision the seed's own wording ca
 27 deg" read off a figure: 1.5 deg), and are not fitted to the figures measured here.
 
 Verdicts: "reproduced", "not reproduced" (the measured figure contradicts the statement by the
-stated criterion), "within error only" (a value "about X" missed by more than the criterion but
-within 2 standard errors: the packings scatter too much to test it), or "open" (fewer than 3
-packings, or too few alphas, to judge). Only the Python standard library.
+stated criterion), "not resolved" (consistent with the statement but not confirmed by it: a
+value "about X" missed by more than the criterion yet within 2 standard errors, or a difference
+of the stated sign within 2 standard errors), or "open" (too few packings to judge: 3 for the
+curve figures; for a band's orientation and thickness, BAND_N_MIN packings with a distinct band). Only the Python standard library.
 """
 import csv
 import json
@@ -29,6 +30,7 @@ import statistics
 HERE = pathlib.Path(__file__).resolve().parent
 ALPHAS = [0.0, 0.001, 0.01, 0.1, 0.2, 0.5, 1.0]
 LAWS = ["luding_spring", "epsd"]
+BAND_N_MIN = 2  # packings with a distinct band needed to use an alpha's band orientation or thickness
 
 # (key in result.json's analysis, label, digits)
 MEASURES = [
@@ -112,15 +114,25 @@ def diff_se(s, t):
     return math.hypot(s.se, t.se)
 
 
-def near(s, seed, base):
+def near(s, seed, base, n_min=3):
     """Verdict of "about seed": within base of it; or only within 2 standard errors (a scatter
-    between packings wider than base: consistent, but not a test); or neither."""
-    if s.n < 3:
+    between packings wider than base: consistent, not confirmed); or neither."""
+    if s.n < n_min:
         return "open"
     d = abs(s.mean - seed)
     if d <= base:
         return "reproduced"
-    return "within error only" if d <= 2 * s.se else "not reproduced"
+    return "not resolved" if d <= 2 * s.se else "not reproduced"
+
+
+def signed(d, se, enough=True):
+    """Verdict of a difference the statement says is positive: beyond 2 standard errors, or
+    positive but within them (not resolved), or not positive."""
+    if not enough:
+        return "open"
+    if d > 2 * se:
+        return "reproduced"
+    return "not resolved" if d > 0 else "not reproduced"
 
 
 def verdict(ok, enough=True):
@@ -221,13 +233,15 @@ def main():
             fall = ps[amax].mean - ps[1.0].mean
             fall_se = diff_se(ps[amax], ps[1.0])
             lowest = min(have, key=lambda a: ps[a].mean)
-            ok = lowest == 0.0 and amax in (0.1, 0.2, 0.5) and fall > 2 * fall_se
+            shape = lowest == 0.0 and amax in (0.1, 0.2, 0.5)
             claims.append(("psi is lowest at alpha = 0, rises to a maximum near alpha = 0.2, then falls by about 2 deg "
                            "towards alpha = 1", f"Fig. 6a, conclusion 3 ({name})",
                            f"lowest at alpha = {fmt_alpha(lowest)}; maximum {ps[amax].mean:.2f} deg at alpha = {fmt_alpha(amax)}; "
                            f"maximum - psi(1) = {fall:+.2f} ± {fall_se:.2f} deg",
-                           "lowest at 0, maximum at alpha in {0.1, 0.2, 0.5}, and psi(max) - psi(1) > 2 se",
-                           verdict(ok, all(ps[a].n >= 3 for a in have))))
+                           "lowest at 0, maximum at alpha in {0.1, 0.2, 0.5}, and psi(max) - psi(1) > 2 se "
+                           "(> 0 only: not resolved)",
+                           signed(fall, fall_se, all(ps[a].n >= 3 for a in have)) if shape else
+                           verdict(False, all(ps[a].n >= 3 for a in have))))
 
     # --- shear bands (Fig. 8, conclusion 4)
     low = [S(a, "band_total.distinct") for a in (0.0, 0.001)]
@@ -244,24 +258,33 @@ def main():
                        verdict(all(s.mean <= 1 / 3 + 1e-9 for s in low) and all(s.mean >= 2 / 3 - 1e-9 for s in high),
                                all(s.n >= 3 for s in low + high))))
 
+        li0, li1 = S(0.0, "band_total.localisation_index"), S(1.0, "band_total.localisation_index")
+        claims.append(("deformation localises more with rolling resistance (diffuse at alpha = 0, localised at 1)",
+                       "Fig. 8, conclusion 4", f"localisation index L(1) - L(0) = {li1.mean - li0.mean:+.2f} ± "
+                       f"{diff_se(li1, li0):.2f}", "> 2 se (> 0 only: not resolved)",
+                       signed(li1.mean - li0.mean, diff_se(li1, li0), enough3(li0, li1))))
+
     # --- band orientation (Fig. 9, conclusion 5)
+    # a band's orientation and thickness exist only where it is distinct: these use the alphas
+    # with a distinct band in at least 2 packings (BAND_N_MIN)
     th = {a: S(a, "band_total.orientation_acute_deg") for a in ALPHAS}
     for a, seed in ((0.0, 54.5), (1.0, 58.0)):
         s = th[a]
         if s.n:
             claims.append((f"theta_m is about {seed:g} deg at alpha = {fmt_alpha(a)}", "Fig. 9, section 6",
-                           f"{s.text(1)} deg", f"within 3 deg of {seed:g}", near(s, seed, 3.0)))
-    have = [a for a in ALPHAS if th[a].n]
-    if len(have) >= 5:
+                           f"{s.text(1)} deg", f"within 3 deg of {seed:g}", near(s, seed, 3.0, BAND_N_MIN)))
+    have = [a for a in ALPHAS if th[a].n >= BAND_N_MIN]
+    if len(have) >= 5 and 0.0 in have and 1.0 in have:
         amax = max(have, key=lambda a: th[a].mean)
         rise, rise_se = th[amax].mean - th[0.0].mean, diff_se(th[amax], th[0.0])
         fall, fall_se = th[amax].mean - th[1.0].mean, diff_se(th[amax], th[1.0])
         claims.append(("theta_m rises from alpha = 0 to a maximum of about 60 deg near alpha = 0.15-0.25, then falls "
                        "slightly towards alpha = 1", "Fig. 9, conclusion 5",
                        f"maximum {th[amax].mean:.1f} deg at alpha = {fmt_alpha(amax)}; rise from 0 {rise:+.1f} ± {rise_se:.1f}, "
-                       f"fall to 1 {fall:+.1f} ± {fall_se:.1f} deg",
-                       "maximum at alpha in {0.1, 0.2, 0.5}, rise > 2 se and fall > 0",
-                       verdict(amax in (0.1, 0.2, 0.5) and rise > 2 * rise_se and fall > 0, all(th[a].n >= 3 for a in have))))
+                       f"fall to 1 {fall:+.1f} ± {fall_se:.1f} deg (alphas with >= {BAND_N_MIN} distinct bands: "
+                       + ", ".join(fmt_alpha(a) for a in have) + ")",
+                       "maximum at alpha in {0.1, 0.2, 0.5}, fall >= 0, rise > 2 se (> 0 only: not resolved)",
+                       signed(rise, rise_se) if amax in (0.1, 0.2, 0.5) and fall >= 0 else verdict(False)))
         closest = []
         above_below = []
         for a in have:
@@ -270,15 +293,17 @@ def main():
                                                            ("Roscoe", "band_roscoe_deg"),
                                                            ("Arthur-Vardoulakis", "band_arthur_vardoulakis_deg"))}
             closest.append((a, min(theo, key=lambda k: abs(theo[k] - t))))
-            above_below.append(theo["Mohr-Coulomb"] > t > theo["Roscoe"])
+            above_below.append((a, theo["Mohr-Coulomb"] > t > theo["Roscoe"]))
         n_av = sum(1 for _, c in closest if c == "Arthur-Vardoulakis")
         claims.append(("theta_m is closest to the Arthur-Vardoulakis orientation, whatever alpha", "Fig. 9, conclusion 5",
                        f"closest to Arthur-Vardoulakis at {n_av} of {len(closest)} alphas ("
                        + ", ".join(f"{fmt_alpha(a)}: {c}" for a, c in closest) + ")",
                        "Arthur-Vardoulakis closest at every alpha", verdict(n_av == len(closest))))
+        fails = [fmt_alpha(a) for a, ok in above_below if not ok]
         claims.append(("the Mohr-Coulomb orientation lies above theta_m and the Roscoe orientation below it",
-                       "Fig. 9, conclusion 5", f"both hold at {sum(above_below)} of {len(above_below)} alphas",
-                       "both at every alpha", verdict(all(above_below))))
+                       "Fig. 9, conclusion 5", f"both hold at {len(above_below) - len(fails)} of {len(above_below)} alphas"
+                       + (f" (not at alpha = {', '.join(fails)})" if fails else ""),
+                       "both at every alpha", verdict(not fails)))
 
     # --- band thickness (Fig. 10, conclusion 6)
     tk = {a: S(a, "band_total.thickness_d50") for a in ALPHAS}
@@ -286,12 +311,12 @@ def main():
         s = tk[a]
         if s.n:
             claims.append((f"the band is about {seed:g} D50 thick at alpha = {fmt_alpha(a)}", "Fig. 10, conclusion 6",
-                           f"{s.text(1)} D50", f"within 25 % of {seed:g}", near(s, seed, 0.25 * seed)))
+                           f"{s.text(1)} D50 (n = {s.n})", f"within 25 % of {seed:g}", near(s, seed, 0.25 * seed, BAND_N_MIN)))
     if tk[0.0].n and tk[1.0].n:
         d, dse = tk[0.0].mean - tk[1.0].mean, diff_se(tk[0.0], tk[1.0])
         claims.append(("the band thins as alpha increases (18 -> 10 D50 from alpha = 0 to 1)", "Fig. 10, conclusion 6",
-                       f"thickness(0) - thickness(1) = {d:+.1f} ± {dse:.1f} D50", "> 2 se",
-                       verdict(d > 2 * dse, tk[0.0].n >= 3 and tk[1.0].n >= 3)))
+                       f"thickness(0) - thickness(1) = {d:+.1f} ± {dse:.1f} D50", "> 2 se (> 0 only: not resolved)",
+                       signed(d, dse, tk[0.0].n >= BAND_N_MIN and tk[1.0].n >= BAND_N_MIN)))
 
     # --- quasi-static check: the same packings at half the inertial number (paired by packing)
     rate_rows = []
@@ -352,7 +377,7 @@ def write_md(io, claims, rate_rows, law_rows):
     out.append("|---|---|---|---|---|")
     for c in claims:
         out.append("| " + " | ".join(c) + " |")
-    kinds = ("reproduced", "within error only", "not reproduced", "open")
+    kinds = ("reproduced", "not resolved", "not reproduced", "open")
     counts = {v: sum(1 for c in claims if c[4] == v) for v in kinds}
     out.append("")
     out.append(", ".join(f"{counts[v]} {v}" for v in kinds) + ".\n")
