@@ -331,11 +331,17 @@ def main():
             rate_rows.append((a, label, digits, Stat([f for f, _ in pairs]), Stat([h for _, h in pairs]), change, spread.sd))
             if key in ("peak_friction_deg", "dilation_deg", "young_over_kn", "band_total.orientation_acute_deg",
                        "band_total.thickness_d50"):
-                ok = abs(change.mean) <= spread.sd if math.isfinite(spread.sd) else False
+                if change.n < 3 or not math.isfinite(spread.sd):
+                    v = "open"
+                elif abs(change.mean) <= spread.sd:
+                    v = "reproduced"
+                else:  # larger than the spread: a rate effect if it is also beyond 2 se of 0
+                    v = "not reproduced" if abs(change.mean) > 2 * change.se else "not resolved"
                 claims.append((f"quasi-static: halving I leaves the {label} unchanged at alpha = {fmt_alpha(a)}",
                                "issue 13 (seed 001 runs quasi-statically)",
                                f"change {change.text(digits)} over {change.n} packings; sd between packings {spread.sd:.{digits}f}",
-                               "mean change no larger than the sd between packings", verdict(ok, change.n >= 3)))
+                               "mean change no larger than the sd between packings (larger but within 2 se of 0: "
+                               "not resolved)", v))
 
     # --- other laws at Iwashita-Oda's strength
     law_rows = []
