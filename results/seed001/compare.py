@@ -19,7 +19,8 @@ Verdicts: "reproduced", "not reproduced" (the measured figure contradicts the st
 stated criterion), "not resolved" (consistent with the statement but not confirmed by it: a
 value "about X" missed by more than the criterion yet within 2 standard errors, or a difference
 of the stated sign within 2 standard errors), or "open" (too few packings to judge: 3 for the
-curve figures; for a band's orientation and thickness, BAND_N_MIN packings with a distinct band). Only the Python standard library.
+curve figures; for a band's orientation and thickness, BAND_N_MIN packings with a distinct
+band). Only the Python standard library.
 """
 import csv
 import json
