@@ -49,6 +49,8 @@ MEASURES = [
     ("band_total.localisation_index", "localisation index of the total displacement", 3),
     ("band_total.distinct", "distinct band (fraction of packings)", 2),
 ]
+CURVE_MEASURES = MEASURES[:6]  # from the curve alone: the ones the other laws' table reports
+RATE_MEASURES = MEASURES[:11]  # compared at the two rates (not the band's L and flag)
 
 
 def fmt_alpha(a):
@@ -147,15 +149,10 @@ def main():
     laws = {law: load(HERE / "paper" / law) for law in LAWS}
     half = load(HERE / "rate_half")
     rows = []  # compare.csv: the per-alpha table
-    for a in ALPHAS:
-        for key, label, _ in MEASURES:
-            s = stat(io, a, key)
-            if s.n:
-                rows.append({"law": "iwashita_oda", "alpha": a, "measure": key, "n": s.n, "mean": s.mean,
-                             "se": s.se if s.n > 1 else ""})
-    for law, cases in laws.items():
+    tables = [("iwashita_oda", io, MEASURES)] + [(law, cases, CURVE_MEASURES) for law, cases in laws.items()]
+    for law, cases, measures in tables:
         for a in ALPHAS:
-            for key, label, _ in MEASURES[:6]:
+            for key, _, _ in measures:
                 s = stat(cases, a, key)
                 if s.n:
                     rows.append({"law": law, "alpha": a, "measure": key, "n": s.n, "mean": s.mean,
@@ -322,7 +319,7 @@ def main():
     # --- quasi-static check: the same packings at half the inertial number (paired by packing)
     rate_rows = []
     for a, cases in sorted(half.items()):
-        for key, label, digits in MEASURES[:11]:
+        for key, label, digits in RATE_MEASURES:
             pairs = [(value(io[a][k], key), value(an, key)) for k, an in sorted(cases.items()) if k in io.get(a, {})]
             pairs = [(f, h) for f, h in pairs if f is not None and h is not None]
             if not pairs:
