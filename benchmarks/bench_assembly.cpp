@@ -14,8 +14,8 @@
 //
 // Counters: particle_steps_per_s, ns_per_contact, contacts_per_particle, pairs_per_particle,
 // steps_per_rebuild, bytes_per_contact_est (streamed bytes per contact-step, the model in
-// benchmarks/README.md: pair list + history read/write + per-pair force slots with 2 threads +
-// the neighbour's particle data once per contact). Benchmarks never assert.
+// benchmarks/README.md: pair list + history read/write + the neighbour's particle data once per
+// contact). Benchmarks never assert.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -108,13 +108,14 @@ void assembly_step(benchmark::State& st, int dim, int nx, int ny, int nz, int th
   st.counters["status_ok"] = r.status == asmb::CaseStatus::ok ? 1.0 : 0.0;
   // Streamed bytes per contact-step (README model): per pair-list entry 8 B (two int32) and the
   // history State read and written; per contact the neighbour's x, v, ω (72 B) and R, 1/m, 1/I
-  // (24 B); with threads > 1 the per-pair force slots (3 Vec3 = 72 B) written and read back.
+  // (24 B). Threads add no per-pair traffic (owner computes; the cross pairs evaluated twice are
+  // a few per cent of the pairs, not counted).
   // Pair entries per contact = pairs_per_particle / contacts_per_particle (the skin's extra pairs).
   const double state = static_cast<double>(sizeof(typename ContactModel<LinearSpringDashpot, TangentialSpringDashpotSlider,
                                                                          LudingSpring, NoTwisting>::State));
   const double pairs_per_contact = t.contacts_per_particle > 0 ? t.pairs_per_particle / t.contacts_per_particle : 1.0;
   st.counters["bytes_per_contact_est"] =
-      pairs_per_contact * (8.0 + 2.0 * state) + 96.0 + (threads > 1 ? 2.0 * 72.0 : 0.0);
+      pairs_per_contact * (8.0 + 2.0 * state) + 96.0;
 } catch (const std::exception& ex) {
   // a benchmark never asserts; an input the solver refuses is reported, the others still run
   st.SkipWithError(ex.what());

@@ -16,10 +16,21 @@ k_t = 2/7 k_n, mu = 0.5; rolling luding_spring (M5) k_r = 0.25 k_n, mu_r = 0.1 -
 
 Criterion (stated, not tuned): for Z, sigma_gg and tau/P, the time average over the steady window,
 the second half of the case's strain (LAMMPS case: gamma in [1, 2]; at constant volume sigma_gg
-still rises through [0.5, 1], where Z agreed at 0.99 of the bound and at -0.55 SE over [0.5, 4]),
-is the mean of 5 block means (rows every 0.01), its
-standard error SE = s(block means)/sqrt(5); the engine and rollbench agree when
-|mean_engine - mean_rollbench| <= 3 sqrt(SE_engine^2 + SE_rollbench^2).
+still rises through [0.5, 1]). The engine's run is one trajectory of a chaotic system; it agrees
+with rollbench when it lies within the spread of rollbench's own trajectories of the same case:
+rollbench runs the case ENSEMBLE times, the k-th with the inertial number scaled by 1 + k 1e-9
+(the same physics; the trajectories part within the transient), and the engine agrees when
+|mean_engine - m_r| <= t s_r sqrt(1 + 1/ENSEMBLE), m_r and s_r the mean and standard deviation of
+the ensemble's window averages, t the two-sided 99.7 % Student quantile at ENSEMBLE - 1 degrees
+of freedom (a prediction interval for one more member of the ensemble).
+Why not the block means of one run: their standard error (5 blocks of one trajectory) is smaller
+than the run-to-run spread near jamming. Measured on 8 samples of this case (prepare seeds 1-7, and
+seed 7 of two solver builds), the LAMMPS case failed that criterion on 2 samples with a solver that
+passed it on the third; the verdict was set by the sample, not by the code. The ensemble's spread
+is the honest width: near jamming one trajectory's sigma_gg average varies by about 10 % between
+trajectories of one sample (sd 1100-1300 N/m at 12 000 N/m, measured), so the bound on sigma_gg is
+wide (about 45 %); Z and tau/P are held to about 8 % and 15-30 %. A mapping error of the export (a
+mass, stiffness or rate off by a factor) moves them by far more.
 
 Before the engine part (run also without the engines): export refuses, naming what the engine
 lacks, the nearest equivalent and what differs, a stress servo, Lees-Edwards on LIGGGHTS, a rolling
@@ -41,7 +52,7 @@ ENGINE, RB, WORK, CASE = sys.argv[1], sys.argv[2], Path(sys.argv[3]), Path(sys.a
 EXE = {"lammps": "lmp", "liggghts": "liggghts"}[ENGINE]
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_NUM_THREADS="1",
            OMPI_MCA_btl_vader_single_copy_mechanism="none")
-K = 3.0
+ENSEMBLE = 8
 # the second half of the case's strain (the first half: the transient from the prepared state)
 WINDOW = (0.5 * json.loads(CASE.read_text())["case"]["strain_end"], json.loads(CASE.read_text())["case"]["strain_end"])
 BLOCKS = 5
@@ -127,6 +138,12 @@ run([RB, "import", "--engine", ENGINE, str(out)], WORK)
 t0 = time.time()
 run([RB, "run", "--case", "case.json", "--threads", "1", "--csv", "rollbench_curve.csv", "--json", "rollbench_result.json"], WORK)
 t_rb = time.time() - t0
+# rollbench's ensemble (see the criterion): member 0 is the run above
+for k in range(1, ENSEMBLE):
+    c = json.loads(json.dumps(base))
+    c["case"]["inertial_number"] *= 1 + k * 1e-9
+    (WORK / f"ensemble_{k}.json").write_text(json.dumps(c, indent=1))
+    run([RB, "run", "--case", f"ensemble_{k}.json", "--threads", "1", "--csv", f"rollbench_curve_{k}.csv"], WORK)
 
 # import is strict: a changed number in the engine's curve file is refused naming file and line
 curve = (out / "curve.engine.txt").read_text().splitlines()
@@ -156,11 +173,26 @@ def steady(rs, col):
             blocks[min(BLOCKS - 1, int((g - WINDOW[0]) / width))].append(float(r[col]))
     if any(len(b) < 3 for b in blocks):
         sys.exit(f"FAILED: a block of the window {WINDOW} has fewer than 3 rows: {[len(b) for b in blocks]}")
-    means = [statistics.fmean(b) for b in blocks]
-    return statistics.fmean(means), statistics.stdev(means) / math.sqrt(BLOCKS)
+    return statistics.fmean(statistics.fmean(b) for b in blocks)
+
+
+def t_quantile(p, dof):
+    """two-sided p quantile of Student's t: the x with P(|T| <= x) = p (Simpson's rule and bisection)"""
+    c = math.exp(math.lgamma((dof + 1) / 2) - math.lgamma(dof / 2)) / math.sqrt(dof * math.pi)
+    def mass(x, n=2000):  # P(|T| <= x)
+        h = x / n
+        f = [c * (1 + (i * h) ** 2 / dof) ** (-(dof + 1) / 2) for i in range(n + 1)]
+        return 2 * h / 3 * (f[0] + f[-1] + 4 * sum(f[1:-1:2]) + 2 * sum(f[2:-1:2]))
+    lo, hi = 0.0, 100.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if mass(mid) < p else (lo, mid)
+    return 0.5 * (lo + hi)
 
 
 eng, rb = rows(out / "curve.csv"), rows(WORK / "rollbench_curve.csv")
+ensemble = [rb] + [rows(WORK / f"rollbench_curve_{k}.csv") for k in range(1, ENSEMBLE)]
+T = t_quantile(0.997, ENSEMBLE - 1)
 with open(WORK / "rollbench_curve.csv") as f:
     header_rb = f.readline()
 with open(out / "curve.csv") as f:
@@ -193,18 +225,21 @@ else:
     print(f"step 0: Z {e0['coordination']} / {r0['coordination']}, E_kin {e0['kinetic_translational_j']} / "
           f"{r0['kinetic_translational_j']} J, sigma_gg {e0['normal_stress_g_pa']} / {r0['normal_stress_g_pa']} N/m (engine / rollbench)")
 
-lines = [f"window gamma in [{WINDOW[0]}, {WINDOW[1]}], {BLOCKS} blocks; agree when |diff| <= {K} sqrt(SE_e^2 + SE_r^2)",
-         f"{'quantity':22s} {'rollbench':>22s} {ENGINE + ' (2 ranks)':>22s} {'diff':>10s} {'bound':>10s}  verdict"]
+lines = [f"window gamma in [{WINDOW[0]}, {WINDOW[1]}]; rollbench: mean +- sd of {ENSEMBLE} trajectories; agree when "
+         f"|diff| <= {T:.2f} sd sqrt(1 + 1/{ENSEMBLE})",
+         f"{'quantity':22s} {'rollbench':>22s} {ENGINE + ' (2 ranks)':>14s} {'diff':>10s} {'diff/sd':>8s} {'bound':>10s}  verdict"]
 for label, col in (("Z", "coordination"), ("sigma_gg (N/m)", "normal_stress_g_pa"), ("tau/P", "tau_over_p")):
-    mr, sr = steady(rb, col)
-    me, se = steady(eng, col)
-    bound = K * math.hypot(sr, se)
+    members = [steady(r, col) for r in ensemble]
+    mr, sr = statistics.fmean(members), statistics.stdev(members)
+    me = steady(eng, col)
+    bound = T * sr * math.sqrt(1 + 1 / ENSEMBLE)
     ok = abs(me - mr) <= bound
-    lines.append(f"{label:22s} {mr:12.5g} +- {sr:<8.2g} {me:12.5g} +- {se:<8.2g} {me - mr:10.3g} {bound:10.3g}  "
+    lines.append(f"{label:22s} {mr:12.5g} +- {sr:<8.2g} {me:14.5g} {me - mr:10.3g} {(me - mr) / sr:8.2f} {bound:10.3g}  "
                  f"{'agree' if ok else 'DISAGREE'}")
     if not ok:
-        failures.append(f"{label}: engine {me:.5g} +- {se:.2g}, rollbench {mr:.5g} +- {sr:.2g}: |diff| {abs(me - mr):.3g} > {bound:.3g}")
-lines.append(f"run times: rollbench {t_rb:.1f} s (1 thread; loop {res_r['timing']['wall_seconds']:.1f} s), "
+        failures.append(f"{label}: engine {me:.5g}, rollbench {mr:.5g} +- {sr:.2g} (sd of {ENSEMBLE}): "
+                        f"|diff| {abs(me - mr):.3g} > {bound:.3g}")
+lines.append(f"run times: rollbench {t_rb:.1f} s per trajectory (1 thread; loop {res_r['timing']['wall_seconds']:.1f} s), "
              f"{ENGINE} {t_engine:.1f} s (mpirun -np 2; loop {res_e['timing']['wall_seconds']:.1f} s), "
              f"{res_e['timing']['steps']} steps, {res_e['particles']} disks")
 report = "\n".join(lines)

@@ -13,10 +13,11 @@
 // - Pairs are oriented by particle id (i = smaller id) so that a contact's history never
 //   changes meaning when particles are reordered; history is kept per pair across rebuilds,
 //   created (zero) at first touch, erased at separation.
-// - Determinism: every pair is evaluated once (Newton's third law); with one thread forces are
-//   scattered in pair order, with more threads each pair's force is written to its slot and each
-//   particle sums its pairs in the same ascending pair order, so the sums are bit-identical.
-//   Ledger and stress sums are taken over fixed blocks of pairs/particles, in block order.
+// - Determinism: each particle sums its pairs' forces in ascending pair order, then its walls',
+//   with any number of threads (owner computes: a thread owns a range of particles and evaluates
+//   its rows' pairs; a pair reaching a later thread's particle is evaluated there too, from the
+//   pre-step history; work_partition.hpp). Ledger and stress sums are taken over fixed blocks of
+//   rows (kRowBlock particles), in block order. Results are bit-identical for any thread count.
 // Units: SI.
 #pragma once
 
@@ -36,10 +37,11 @@
 #include "rollbench/assemblies/assemblies.hpp"
 #include "rollbench/assemblies/fabric.hpp"
 #include "rollbench/util/particle.hpp"
+#include "work_partition.hpp"
 
 namespace rollbench::assemblies::detail {
 
-inline constexpr int kBlock = 1024;  // pairs (or particles) per reduction block
+inline constexpr int kBlock = 1024;  // particles per block of the kinetic-energy sums
 
 // Sums a step or an output produces; one per block, added in block order.
 struct Accum {
@@ -130,10 +132,10 @@ class Engine {
   double wall_build[4]{};  // wall planes at the last rebuild
   double r_cut = 0;  // 2 R_max + skin
   std::int64_t rebuilds = 0;
-  // per-pair force slots (threads > 1)
-  // (one record per pair: a particle's gather touches one place per incident pair, not three)
-  struct PairSlot { Vec3 F, Ti, Tj; };
-  std::vector<PairSlot> slot;
+  // the threads' shares of the pairs and particles (derived from the pair list: not checkpointed),
+  // and the pre-step histories of the ghost pairs (work_partition.hpp)
+  WorkPartition work;
+  std::vector<State> ghost_hist;
 
   // --- ledger (cumulative since the run's start), J
   double diss_total[4]{};
@@ -389,7 +391,7 @@ class Engine {
         inc[pos[pj[k]]++] = static_cast<std::int32_t>(2 * k + 1);
       }
     }
-    if (nt > 1) slot.resize(P);
+    partition_work();
     if (!lees()) {
       wall_near.assign(N, 0);
       wall_near_list.clear();
@@ -458,8 +460,8 @@ class Engine {
   //     loop has no control flow (the hot laws are written with selects, law.hpp), reads the
   //     particles by index (gathers) and the chunk's arrays: GCC vectorises it, 8 contacts per
   //     AVX-512 instruction;
-  //  4. scatter (scalar, pair order): history back, forces and torques to the particles (or to
-  //     per-pair slots with threads), ledger and stress sums in pair order.
+  //  4. scatter (scalar, pair order): history back, forces and torques to the particles the
+  //     thread owns, ledger and stress sums in pair order.
   // The vector and scalar forms of a loop give identical bits (IEEE +−×÷√, no FMA contraction),
   // so results do not depend on where a pair falls in a vector. Everything read is copied into
   // locals first (model included), so that no store to the force or history arrays can alias it
@@ -484,13 +486,13 @@ class Engine {
     double f_el[kChunk];   // elastic normal force F_n^el, N (measure steps: the remap's work)
   };
 
-  // Pass 1. Member loads by index (an aggregate copy of a particle's Vec3 would not vectorise).
-  void separations(std::size_t w0, int nw, Chunk& __restrict b) const {
+  // Pass 1 for the listed pairs (ppi[q], ppj[q]), q < nw. Member loads by index (an aggregate copy
+  // of a particle's Vec3 would not vectorise).
+  void separations(const std::int32_t* __restrict ppi, const std::int32_t* __restrict ppj, int nw,
+                   Chunk& __restrict b) const {
     const bool le = lees();
     // a non-periodic x (box) takes no image: iLx = 0 makes the image shift exactly 0
     const double Lx = L[0], Ly = L[1], Lg = L[G], iLx = periodic(0) ? 1.0 / L[0] : 0.0, iLy = 1.0 / L[1], off = lees_offset;
-    const std::int32_t* __restrict ppi = pi.data() + w0;
-    const std::int32_t* __restrict ppj = pj.data() + w0;
     const Vec3* __restrict px = x.data();
     const double* __restrict pR = R.data();
     for (int q = 0; q < nw; ++q) {
@@ -554,9 +556,10 @@ class Engine {
     }
   }
 
-  // Passes 3 and 4 for a filled chunk.
-  template <bool Measure, bool Direct>
-  void flush_chunk(const Model& mdl, Chunk& b, double V, Accum& a) {
+  // Passes 3 and 4 for a filled chunk of the thread's own rows: the particles below own_end
+  // (and at or above the rows') are the thread's.
+  template <bool Measure>
+  void flush_chunk(const Model& mdl, Chunk& b, double V, std::int32_t own_end, Accum& a) {
     evaluate_chunk<Measure>(mdl, b, setup.dt);
     State* __restrict ph = hist.data();
     Vec3* __restrict pfo = f.data();
@@ -589,18 +592,64 @@ class Engine {
         a.n_sliding += b.slip_t[c];
         a.n_rolling += b.slip_r[c];
       }
-      if constexpr (Direct) {
-        pfo[i] += F; pfo[j] -= F;
-        pto[i] += Ti; pto[j] += Tj;
-      } else {
-        slot[k] = PairSlot{F, Ti, Tj};
-      }
+      // the row particle is the thread's; the other is unless it is a later thread's (a cross pair)
+      if (i < own_end) { pfo[i] += F; pto[i] += Ti; }
+      if (j < own_end) { pfo[j] -= F; pto[j] += Tj; }
     }
     b.n = 0;
   }
 
-  template <bool Measure, bool Direct>
-  void pair_block(std::size_t k0, std::size_t k1, Accum& acc) {
+  // Pass 4 for a chunk of ghost pairs: the forces on the one particle of each the thread owns
+  // (the one at or above own_begin; the other, the pair's row, is an earlier thread's).
+  void flush_ghost_chunk(const Chunk& b, std::int32_t own_begin) {
+    Vec3* __restrict pfo = f.data();
+    Vec3* __restrict pto = t.data();
+    for (int c = 0; c < b.n; ++c) {
+      const std::int32_t i = b.i[c], j = b.j[c];
+      const Vec3 F{b.F[0][c], b.F[1][c], b.F[2][c]};
+      if (i >= own_begin) {
+        pfo[i] += F; pto[i] += Vec3{b.Ti[0][c], b.Ti[1][c], b.Ti[2][c]};
+      } else {
+        pfo[j] -= F; pto[j] += Vec3{b.Tj[0][c], b.Tj[1][c], b.Tj[2][c]};
+      }
+    }
+  }
+
+  // Thread tid's ghost pairs (work_partition.hpp), in pair order, from their pre-step histories
+  // (ghost_hist): the same evaluation as their owner's, forces on the thread's particles only.
+  template <bool Measure>
+  void ghost_block(int tid) {
+    const Model mdl = model;
+    const double dt = setup.dt;
+    const std::size_t g0 = work.ghost_begin(tid), g1 = work.ghost_begin(tid + 1);
+    const auto own_begin = static_cast<std::int32_t>(work.first_particle(tid));
+    const std::int32_t* __restrict gi = work.ghost_i();
+    const std::int32_t* __restrict gj = work.ghost_j();
+    const State* __restrict gh = ghost_hist.data();
+    Chunk b;
+    for (std::size_t w0 = g0; w0 < g1; w0 += kChunk) {
+      const int nw = static_cast<int>(std::min<std::size_t>(kChunk, g1 - w0));
+      separations(gi + w0, gj + w0, nw, b);
+      int n = 0;
+      for (int q = 0; q < nw; ++q) {
+        if (b.touching[q] == 0.0) continue;
+        const std::size_t g = w0 + q;
+        b.i[n] = gi[g]; b.j[n] = gj[g];
+        b.s[n] = b.image[q];
+        b.d[0][n] = b.sep[0][q]; b.d[1][n] = b.sep[1][q]; b.d[2][n] = b.sep[2][q];
+        b.h[n].s = gh[g];
+        ++n;
+      }
+      b.n = n;
+      if (n == 0) continue;
+      evaluate_chunk<Measure>(mdl, b, dt);
+      flush_ghost_chunk(b, own_begin);
+    }
+  }
+
+  // The pairs [k0, k1) of the thread's own rows; own_end: see flush_chunk.
+  template <bool Measure>
+  void pair_block(std::size_t k0, std::size_t k1, std::int32_t own_end, Accum& acc) {
     const Model mdl = model;
     const double dt = setup.dt;
     const double V = shear_rate * L[G];
@@ -613,7 +662,7 @@ class Engine {
     Accum a{};
     for (std::size_t w0 = k0; w0 < k1; w0 += kChunk) {
       const int nw = static_cast<int>(std::min<std::size_t>(kChunk, k1 - w0));
-      separations(w0, nw, b);
+      separations(ppi + w0, ppj + w0, nw, b);
       // pass 2a: compaction, without branches
       int n = 0, nrel = 0;
       for (int q = 0; q < nw; ++q) {
@@ -652,7 +701,7 @@ class Engine {
         b.h[c].s = ph[k];
       }
       b.n = n;
-      if (n > 0) flush_chunk<Measure, Direct>(mdl, b, V, a);
+      if (n > 0) flush_chunk<Measure>(mdl, b, V, own_end, a);
     }
     acc = a;
   }
@@ -792,53 +841,47 @@ class Engine {
     return out;
   }
 
-  std::vector<Accum> pair_acc, part_acc;
+  std::vector<Accum> pair_acc, wall_acc;  // per row block (work_partition.hpp)
+
+  // Rebuilds the threads' shares from the pair list (after a rebuild or a checkpoint read).
+  void partition_work() {
+    work.build(pi, pj, n(), setup.threads);
+    ghost_hist.resize(work.n_ghosts());
+  }
+
+  // Thread tid's part of a force evaluation: its ghost pairs, its rows' pairs, its particles' walls.
+  template <bool Measure>
+  void thread_forces(int tid) {
+    const std::size_t p0 = work.first_particle(tid), p1 = work.end_particle(tid);
+    // the ghost pairs' histories before any owner writes them this step
+    for (std::size_t g = work.ghost_begin(tid); g < work.ghost_begin(tid + 1); ++g) ghost_hist[g] = hist[work.ghost_pair()[g]];
+    std::fill(f.begin() + p0, f.begin() + p1, Vec3{});
+    std::fill(t.begin() + p0, t.begin() + p1, Vec3{});
+#pragma omp barrier
+    ghost_block<Measure>(tid);
+    const auto own_end = static_cast<std::int32_t>(p1);
+    for (std::size_t b = work.first_block(tid); b < work.end_block(tid); ++b)
+      pair_block<Measure>(work.pair_begin(b), work.pair_begin(b + 1), own_end, pair_acc[b]);
+    if (!lees()) {
+      // the thread's particles near a wall, ascending, each into its block's sums
+      const auto first = std::lower_bound(wall_near_list.begin(), wall_near_list.end(), static_cast<std::int32_t>(p0));
+      for (auto it = first; it != wall_near_list.end() && static_cast<std::size_t>(*it) < p1; ++it)
+        wall_contacts<Measure>(*it, wall_acc[static_cast<std::size_t>(*it) / kRowBlock]);
+    }
+  }
 
   template <bool Measure>
   void compute_forces() {
-    const std::size_t N = n(), P = pi.size();
-    const int nt = setup.threads;
-    const std::size_t nbp = (P + kBlock - 1) / kBlock, nbn = (N + kBlock - 1) / kBlock;
-    pair_acc.assign(nbp, Accum{});
-    part_acc.assign(nbn, Accum{});
-    if (nt == 1) {
-      std::fill(f.begin(), f.end(), Vec3{});
-      std::fill(t.begin(), t.end(), Vec3{});
-      for (std::size_t b = 0; b < nbp; ++b) pair_block<Measure, true>(b * kBlock, std::min(P, (b + 1) * kBlock), pair_acc[b]);
-      if (!lees())
-        // only the particles near a wall (ascending, each into its block's sums: the same
-        // additions as the threaded path below)
-        for (const std::int32_t p : wall_near_list) wall_contacts<Measure>(p, part_acc[p / kBlock]);
-    } else {
-#pragma omp parallel num_threads(nt)
-      {
-#pragma omp for schedule(static)
-        for (std::size_t b = 0; b < nbp; ++b) pair_block<Measure, false>(b * kBlock, std::min(P, (b + 1) * kBlock), pair_acc[b]);
-#pragma omp for schedule(static)
-        for (std::size_t b = 0; b < nbn; ++b) {
-          for (std::size_t p = b * kBlock; p < std::min(N, (b + 1) * kBlock); ++p) {
-            // the same additions, in the same (ascending pair) order as the direct scatter
-            Vec3 fp{}, tp{};
-            // Branch-free (~40 % of listed pairs do not touch: a coin flip for the predictor): a
-            // pair out of touch adds ±0 × its stale, finite slot = +0, which leaves the sum's bits
-            // unchanged (it starts at +0 and never becomes −0); ×1 and −F are exact.
-            for (std::int32_t e = inc_start[p]; e < inc_start[p + 1]; ++e) {
-              const std::int32_t k = inc[e] >> 1;
-              const bool as_j = (inc[e] & 1) != 0;
-              const PairSlot& sl = slot[k];
-              const double on = touch[k] ? 1.0 : 0.0;
-              fp += (as_j ? -on : on) * sl.F;
-              tp += on * (as_j ? sl.Tj : sl.Ti);
-            }
-            f[p] = fp; t[p] = tp;
-            if (!lees() && wall_near[p]) wall_contacts<Measure>(p, part_acc[b]);
-          }
-        }
-      }
-    }
+    const std::size_t P = pi.size();
+    const int nt = work.threads();
+    const std::size_t nb = work.blocks();
+    pair_acc.assign(nb, Accum{});
+    wall_acc.assign(nb, Accum{});
+#pragma omp parallel num_threads(nt) if (nt > 1)
+    thread_forces<Measure>(nt > 1 ? omp_get_thread_num() : 0);
     Accum total;
     for (const auto& a : pair_acc) total.add(a);
-    for (const auto& a : part_acc) total.add(a);
+    for (const auto& a : wall_acc) total.add(a);
     last = total;
     const double dt = setup.dt;
     for (int c = 0; c < 4; ++c) diss_total[c] += total.diss[c] * dt;

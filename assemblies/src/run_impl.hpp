@@ -159,6 +159,10 @@ std::string checkpoint_inconsistency(const Engine<DIM, Model>& e, const RunState
         e.pi[k] == e.pj[k])
       return "pair " + std::to_string(k) + " joins particles " + std::to_string(e.pi[k]) + " and " + std::to_string(e.pj[k]) +
              "; allowed two different indices below N = " + std::to_string(N);
+  for (std::size_t k = 1; k < P; ++k)
+    if (std::min(e.pi[k], e.pj[k]) < std::min(e.pi[k - 1], e.pj[k - 1]))
+      return "pair " + std::to_string(k) + " lies in an earlier row than pair " + std::to_string(k - 1) +
+             " (the pairs are stored row by row, rows ascending)";
   for (std::size_t k = 0; k + 1 < e.inc_start.size(); ++k)
     if (e.inc_start[k] < 0 || e.inc_start[k] > e.inc_start[k + 1] || static_cast<std::size_t>(e.inc_start[k + 1]) > e.inc.size())
       return "the incidence offsets are not ascending within [0, " + std::to_string(e.inc.size()) + "] at particle " + std::to_string(k);
@@ -232,7 +236,7 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
   in.read(end, 3);
   if (!in || std::string(end, 3) != "END" || in.peek() != std::char_traits<char>::eof()) throw corrupt("its sections do not end where the file does");
   if (const std::string why = checkpoint_inconsistency(e, rs, N); !why.empty()) throw corrupt(why);
-  if (e.setup.threads > 1) e.slot.resize(e.pi.size());
+  e.partition_work();
   return true;
 }
 

@@ -774,6 +774,32 @@ TEST(AssembliesDeterminism, OneAndTwoThreadsIdentical) {
   }
 }
 
+// Owner computes with several thread ranges (work_partition.hpp): 1100 disks are 5 blocks of 256
+// rows, so 3 threads have a middle range whose ghost pairs come from both others' rows and whose
+// rows' pairs reach the last one's particles. Walls (each particle's walls after its pairs) and the
+// Lees–Edwards images, with the stress servo: a servo that reads the stress sums would tell any
+// change of their order.
+TEST(AssembliesDeterminism, AnyThreadCountIdentical) {
+  for (Boundary b : {Boundary::lees_edwards, Boundary::walls}) {
+    const Sample s = prepare_sample(test_prep(2, 1100, b));
+    auto c = test_case(b, "luding_spring");
+    c.control = Control::stress_servo;
+    c.pressure = 1.0;
+    c.strain_end = 0.01;
+    c.output_interval = 0.0025;
+    c.threads = 1;
+    const CaseResult r1 = run_case(s, c);
+    ASSERT_EQ(r1.status, CaseStatus::ok);
+    for (int nt : {2, 3}) {
+      c.threads = nt;
+      const CaseResult rn = run_case(s, c);
+      ASSERT_EQ(rn.status, CaseStatus::ok);
+      EXPECT_TRUE(rows_identical(r1.rows, rn.rows)) << to_string(b) << ", " << nt << " threads: tau/P " << rn.rows.back().tau_over_p
+                                                   << ", 1 thread " << r1.rows.back().tau_over_p;
+    }
+  }
+}
+
 // A run stopped and resumed from its checkpoint reproduces the uninterrupted run exactly.
 TEST(AssembliesCheckpoint, RestartIsExact) {
   for (Boundary b : {Boundary::lees_edwards, Boundary::walls}) {
