@@ -1,11 +1,11 @@
 // rollbench benchmarks — one assembly step of the solver (assemblies/), dense sheared 2D and 3D
-// assemblies at N ≈ 10³ … 10⁵ (10⁶ in 2D), 1 and 2 threads: particle-steps per second and ns
+// assemblies at N ≈ 10³ … 10⁶, 1 and 2 threads: particle-steps per second and ns
 // per contact, the time per step reported as the benchmark time (the bench report fits the
 // scaling exponent of cost against N from these rows).
 //
 // Samples: one dense frictionless packing of 1000 particles per dimension, prepared by the
 // solver's own preparation (docs/solver.md §2) at its default pressure, then tiled periodically
-// (2×2×2, 5×5×4 in 3D; 3×3, 10×10, 32×31 in 2D). Tiling a periodic packing reproduces its
+// (2×2×2, 5×5×4, 10×10×10 in 3D; 3×3, 10×10, 32×31 in 2D). Tiling a periodic packing reproduces its
 // contacts exactly across the seams, so every size has the same local structure and the cost
 // differences are the solver's, not the packing's. Shear: Lees–Edwards at inertial number
 // 1e-3, constant volume, rolling Model 5 (the law labelled M5) with the registry's defaults.
@@ -13,7 +13,8 @@
 // neighbour rebuilds are included at the solver's own rate (steps_per_rebuild says how often).
 //
 // Counters: particle_steps_per_s, ns_per_contact, contacts_per_particle, pairs_per_particle,
-// steps_per_rebuild, bytes_per_contact_est (streamed bytes per contact-step, the model in
+// steps_per_rebuild, solver_bytes_per_particle (the solver's arrays at the run's end: Timing::
+// solver_bytes / N), bytes_per_contact_est (streamed bytes per contact-step, the model in
 // benchmarks/README.md: pair list + history read/write + the neighbour's particle data once per
 // contact). Benchmarks never assert.
 #include <benchmark/benchmark.h>
@@ -102,6 +103,7 @@ void assembly_step(benchmark::State& st, int dim, int nx, int ny, int nz, int th
   st.counters["steps"] = static_cast<double>(t.steps);
   st.counters["particle_steps_per_s"] = t.particle_steps_per_s;
   st.counters["ns_per_contact"] = t.ns_per_contact;
+  st.counters["solver_bytes_per_particle"] = t.solver_bytes / n;
   st.counters["contacts_per_particle"] = t.contacts_per_particle;
   st.counters["pairs_per_particle"] = t.pairs_per_particle;
   st.counters["steps_per_rebuild"] = t.rebuilds > 0 ? static_cast<double>(t.steps) / t.rebuilds : static_cast<double>(t.steps);
@@ -126,7 +128,7 @@ struct Size {
 };
 
 const bool registered = [] {
-  const Size sizes[] = {{3, 1, 1, 1}, {3, 2, 2, 2}, {3, 5, 5, 4}, {2, 1, 1, 1}, {2, 3, 3, 1}, {2, 10, 10, 1}, {2, 32, 31, 1}};
+  const Size sizes[] = {{3, 1, 1, 1}, {3, 2, 2, 2}, {3, 5, 5, 4}, {3, 10, 10, 10}, {2, 1, 1, 1}, {2, 3, 3, 1}, {2, 10, 10, 1}, {2, 32, 31, 1}};
   for (int threads : {1, 2}) {
     for (const Size& s : sizes) {
       const long n = 1000L * s.nx * s.ny * s.nz;

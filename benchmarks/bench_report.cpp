@@ -49,6 +49,18 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
+// This machine's memory (MemTotal of /proc/meminfo), bytes; NaN where it cannot be read.
+double machine_memory_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kib = 0;
+  while (in >> key >> kib) {
+    if (key == "MemTotal:") return kib * 1024.0;
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 double num(const json& b, const char* key) {
   auto it = b.find(key);
   return (it != b.end() && it->is_number()) ? it->get<double>() : std::numeric_limits<double>::quiet_NaN();
@@ -202,6 +214,7 @@ double fit_exponent_impl(const std::vector<double>& x, const std::vector<double>
 
 struct AsmRow {
   double ns_step = NAN, pss = NAN, ns_contact = NAN, z = NAN, pairs = NAN, rebuild_every = NAN, bytes = NAN;
+  double solver_bytes_per_particle = NAN;
 };
 
 std::string assembly_section(const std::vector<json>& runs, double bw1, double bw2) {
@@ -221,6 +234,7 @@ std::string assembly_section(const std::vector<json>& runs, double bw1, double b
     r.pairs = num(b, "pairs_per_particle");
     r.rebuild_every = num(b, "steps_per_rebuild");
     r.bytes = num(b, "bytes_per_contact_est");
+    r.solver_bytes_per_particle = num(b, "solver_bytes_per_particle");
     t[m[1]][std::stoi(m[3])][std::stol(m[2])] = r;
   }
   if (t.empty()) return "";
@@ -265,9 +279,23 @@ std::string assembly_section(const std::vector<json>& runs, double bw1, double b
         md << "- " << dim << ", " << threads << " thread(s), N = " << byn.rbegin()->first << ": ≈ " << fmt(r.bytes, "%.0f")
            << " bytes streamed per contact-step (estimate, benchmarks/README.md) ÷ " << fmt(bw / 1e9, "%.1f")
            << " GB/s triad = memory floor " << fmt(r.bytes / bw * 1e9, "%.1f") << " ns/contact; measured "
-           << fmt(r.ns_contact, "%.1f") << " ns/contact (" << fmt(r.ns_contact / (r.bytes / bw * 1e9), "%.0f")
+           << fmt(r.ns_contact, "%.1f") << " ns/contact (roofline ratio " << fmt(r.ns_contact / (r.bytes / bw * 1e9), "%.1f")
            << "× the floor).\n";
     }
+  }
+  // memory: the solver's arrays per particle at the largest N, and the N that would fill this
+  // machine's memory at that rate (a rebuild briefly holds a second pair list: not counted)
+  const double mem_total = machine_memory_bytes();
+  for (const auto& [dim, bythreads] : t) {
+    if (!bythreads.count(1)) continue;
+    const auto& [n, r] = *bythreads.at(1).rbegin();
+    if (!std::isfinite(r.solver_bytes_per_particle)) continue;
+    md << "- " << dim << ", N = " << n << ": the solver's arrays " << fmt(r.solver_bytes_per_particle, "%.0f")
+       << " bytes per particle";
+    if (std::isfinite(mem_total))
+      md << "; this machine's " << fmt(mem_total / (1024.0 * 1024 * 1024), "%.1f") << " GiB hold N ≈ "
+         << fmt(mem_total / r.solver_bytes_per_particle / 1e6, "%.0f") << " million at that rate";
+    md << ".\n";
   }
   md << "\n";
   return md.str();

@@ -292,6 +292,7 @@ BiaxialResult biaxial_impl(const Model& model, const Model& wall_model, const Sa
   tm.ns_per_contact = (tm.steps > 0 && mean_contacts > 0) ? 1e9 * wall / (static_cast<double>(tm.steps) * mean_contacts) : 0.0;
   tm.pairs_per_particle = tm.steps > 0 ? e.pair_steps / static_cast<double>(tm.steps) / N : 0.0;
   tm.rebuilds = e.rebuilds;
+  tm.solver_bytes = static_cast<double>(e.memory_bytes());
   return res;
 }
 

@@ -515,10 +515,23 @@ class Engine {
   // Pass 3. Body i sits at d, body j at the origin: the geometry sees x_i − x_j = d exactly.
   // flatten: inline the whole contact model (GCC would otherwise keep ContactModel::evaluate
   // out of line — measured with perf: 54 % of the time in the call, libm log per contact).
+  //
+  // The loop runs over a multiple of kPad contacts: the last contact is repeated into the padding
+  // (its copies evaluated and never scattered), so the vector loop has no remainder. The compiler's
+  // scalar remainder loop, ~3.5 contacts of each chunk at ~8× the cost of a vector lane, took
+  // 23 % of this function's samples (perf, race case) before the padding.
+  static constexpr int kPad = 8;  // the widest vector of doubles (AVX-512); a multiple of narrower ones
+  static_assert(kChunk % kPad == 0);
   template <bool Measure>
   [[gnu::flatten]] void evaluate_chunk(const Model& mdl_in, Chunk& __restrict b, double dt) const {
     const Model mdl = mdl_in;
-    const int n = b.n;
+    const int n = (b.n + kPad - 1) / kPad * kPad;
+    for (int c = b.n; c < n; ++c) {
+      const int l = b.n - 1;
+      b.i[c] = b.i[l]; b.j[c] = b.j[l]; b.s[c] = b.s[l];
+      b.d[0][c] = b.d[0][l]; b.d[1][c] = b.d[1][l]; b.d[2][c] = b.d[2][l];
+      b.h[c] = b.h[l];
+    }
     const double V = shear_rate * L[G];
     const Vec3* __restrict pv = v.data();
     const Vec3* __restrict pw = w.data();
@@ -1059,6 +1072,20 @@ class Engine {
     // between steps v holds v(t − ½Δt): the first step's kick then gives v(½Δt) = v(0) + ½ a(0) Δt
     bool bad = false;
     kick_drift(-0.5, false, 0.0, bad);
+  }
+
+  // The engine's arrays, capacity × element size, bytes (Timing::solver_bytes).
+  std::size_t memory_bytes() const {
+    std::size_t b = 0;
+    const auto add = [&b](const auto& vec) { b += vec.capacity() * sizeof(vec[0]); };
+    for (const auto* a : {&x, &v, &w, &f, &t, &x0}) add(*a);
+    for (const auto* a : {&R, &m, &inv_m, &I, &inv_I, &rho}) add(*a);
+    add(id);
+    add(pi); add(pj); add(hist); add(touch); add(inc_start); add(inc);
+    for (int wl = 0; wl < 4; ++wl) { add(wall_hist[wl]); add(wall_touch[wl]); }
+    add(wall_near); add(wall_near_list);
+    add(ghost_hist); add(pair_acc); add(wall_acc);
+    return b + work.memory_bytes();
   }
 
   std::size_t contacts_now() const {

@@ -75,7 +75,7 @@ json to_json(const CurveRow& r) { return fields_to_json(r); }
 json to_json(const Timing& t) {
   return json{{"wall_seconds", t.wall_seconds}, {"steps", t.steps}, {"particle_steps_per_s", t.particle_steps_per_s},
               {"ns_per_contact", t.ns_per_contact}, {"contacts_per_particle", t.contacts_per_particle},
-              {"pairs_per_particle", t.pairs_per_particle}, {"rebuilds", t.rebuilds}};
+              {"pairs_per_particle", t.pairs_per_particle}, {"rebuilds", t.rebuilds}, {"solver_bytes", t.solver_bytes}};
 }
 
 }  // namespace rollbench::assemblies

@@ -585,6 +585,7 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
   tm.ns_per_contact = (tm.steps > 0 && mean_contacts > 0) ? 1e9 * wall / (static_cast<double>(tm.steps) * mean_contacts) : 0.0;
   tm.pairs_per_particle = tm.steps > 0 ? (e.pair_steps - pair_steps0) / static_cast<double>(tm.steps) / N : 0.0;
   tm.rebuilds = e.rebuilds;
+  tm.solver_bytes = static_cast<double>(e.memory_bytes());
   return res;
 }
 

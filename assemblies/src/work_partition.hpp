@@ -106,6 +106,12 @@ class WorkPartition {
   const std::int32_t* ghost_i() const { return ghost_i_.data(); }     // its pi
   const std::int32_t* ghost_j() const { return ghost_j_.data(); }     // its pj
 
+  // the partition's arrays, capacity × element size, bytes
+  std::size_t memory_bytes() const {
+    return row_start_.capacity() * sizeof(std::int32_t) + (thread_block_.capacity() + ghost_start_.capacity()) * sizeof(std::size_t) +
+           (ghost_k_.capacity() + ghost_i_.capacity() + ghost_j_.capacity()) * sizeof(std::int32_t);
+  }
+
  private:
   std::size_t n_ = 0;
   std::vector<std::int32_t> row_start_;

@@ -132,6 +132,7 @@ int main(int argc, char** argv) {
     out["contacts_per_particle"] = r.timing.contacts_per_particle;
     out["pairs_per_particle"] = r.timing.pairs_per_particle;
     out["rebuilds"] = r.timing.rebuilds;
+    out["solver_bytes"] = r.timing.solver_bytes;
     const int g = dim == 3 ? 2 : 1;
     for (const auto& row : r.rows)
       out["rows"].push_back({{"step", row.step}, {"coordination", row.coordination}, {"normal", row.stress[g]},

@@ -218,6 +218,10 @@ struct Timing {
   double contacts_per_particle = 0; // mean over the run (pair contacts + wall contacts)/N
   double pairs_per_particle = 0;    // neighbour-list pairs per particle (mean)
   std::int64_t rebuilds = 0;        // neighbour-list rebuilds
+  // the solver's own arrays at the run's end (particles, pair list, histories, walls, the
+  // threads' shares), capacity × element size, bytes: what a step works on (a rebuild holds the
+  // old and the new pair list at once, a transient not counted here)
+  double solver_bytes = 0;
 };
 
 struct CaseResult {
