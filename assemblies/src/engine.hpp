@@ -1,5 +1,7 @@
-// rollbench — the assembly solver's engine: particles, boundaries, neighbour list, contact
-// history, forces and the time step. Internal to rollbench_assemblies (the API is assemblies.hpp).
+// rollbench — the assembly solver's engine: the geometry, the neighbour search, the contact loop
+// and the time step, built on its parts (parts/particles.hpp, box.hpp, pair_list.hpp, walls.hpp,
+// ledger.hpp; the threads' shares: work_partition.hpp). Internal to rollbench_assemblies (the API
+// is assemblies.hpp).
 //
 // Sources and choices (docs/solver.md §1):
 // - Integration: velocity Verlet in kick–drift–kick form with the two half kicks of consecutive
@@ -37,44 +39,16 @@
 #include "rollbench/assemblies/assemblies.hpp"
 #include "rollbench/assemblies/fabric.hpp"
 #include "rollbench/util/particle.hpp"
+#include "parts/box.hpp"
+#include "parts/ledger.hpp"
+#include "parts/pair_list.hpp"
+#include "parts/particles.hpp"
+#include "parts/walls.hpp"
 #include "work_partition.hpp"
 
 namespace rollbench::assemblies::detail {
 
 inline constexpr int kBlock = 1024;  // particles per block of the kinetic-energy sums
-
-// Sums a step or an output produces; one per block, added in block order.
-struct Accum {
-  double diss[4]{};    // normal, tangential, rolling, twisting: power, W
-  double stored[4]{};  // J (measure steps only)
-  double ext_power = 0;  // boundary power on the assembly, W
-  // Σ F ⊗ d, N·m (measure steps only): [0..5] the symmetric part xx, yy, zz, xy, xz, yz;
-  // [6..8] the antisymmetric part ½(F_x d_y − F_y d_x), ½(F_x d_z − F_z d_x), ½(F_y d_z − F_z d_y),
-  // non-zero when the contact laws put a net torque on the particles (M1, M2; the contact-point
-  // spring for unequal radii): then Σ F_x d_y = [3] + [6] and Σ F_y d_x = [3] − [6].
-  double stress[9]{};
-  // the elastic normal forces' part of the diagonal of Σ F ⊗ d: Σ F_n^el n_a d_a =
-  // Σ F_n^el d_a²/|d|, N·m (measure steps only). An affine stretch of axis a changes every
-  // overlap at rest: the normal springs take this part of the stretch's work. The rest of
-  // (σ_aa V) does no work on anything the ledger holds: the normal dashpots and the tangential
-  // springs respond to relative velocities, and the remap moves positions without any.
-  double stress_elastic_normal[3]{};
-  // Σ k_n d_a⁴/|d|², N·m² (measure steps only): a stretch by sf changes each overlap by
-  // Δδ = −(sf − 1) d_a²/|d|, and a spring of tangent stiffness k_n takes ½ k_n Δδ² beyond F_n Δδ
-  double remap_stiffness[3]{};
-  double wall_force[4][3]{};  // force of the particles on each wall (Engine::wall_axis), N
-  double n_contacts = 0, n_sliding = 0, n_rolling = 0, n_wall_contacts = 0;
-  void add(const Accum& o) {
-    for (int c = 0; c < 4; ++c) { diss[c] += o.diss[c]; stored[c] += o.stored[c]; }
-    ext_power += o.ext_power;
-    for (int c = 0; c < 9; ++c) stress[c] += o.stress[c];
-    for (int c = 0; c < 3; ++c) stress_elastic_normal[c] += o.stress_elastic_normal[c], remap_stiffness[c] += o.remap_stiffness[c];
-    for (int w = 0; w < 4; ++w)
-      for (int c = 0; c < 3; ++c) wall_force[w][c] += o.wall_force[w][c];
-    n_contacts += o.n_contacts; n_sliding += o.n_sliding; n_rolling += o.n_rolling;
-    n_wall_contacts += o.n_wall_contacts;
-  }
-};
 
 inline double& comp(Vec3& v, int a) { return a == 0 ? v.x : (a == 1 ? v.y : v.z); }
 inline double comp(const Vec3& v, int a) { return a == 0 ? v.x : (a == 1 ? v.y : v.z); }
@@ -88,63 +62,33 @@ struct EngineSetup {
   int threads = 1;
 };
 
+// The engine is built from its parts (parts/*.hpp), each with its own data and checkpoint field
+// list: the particles, the box and clock, the pair list with its histories, the wall contacts and
+// the ledger. The engine adds the geometry, the neighbour search, the contact loop and the time
+// step that use them together.
 template <int DIM, class Model>
-class Engine {
+class Engine : public ParticleStore,
+               public BoxState,
+               public PairList<typename Model::State>,
+               public WallContacts<Model>,
+               public Ledger {
  public:
   static constexpr int G = DIM - 1;  // gradient axis: y in 2D, z in 3D
   using State = typename Model::State;
+  using Pairs = PairList<State>;
+  using Walls = WallContacts<Model>;
+  // the template parts' members, named here (a dependent base's are not found otherwise)
+  using Pairs::pi, Pairs::pj, Pairs::hist, Pairs::touch, Pairs::inc_start, Pairs::inc;
+  using Pairs::strain_since_build, Pairs::stretch_since_build, Pairs::r_cut, Pairs::rebuilds;
+  using Walls::wall_model, Walls::wall_hist, Walls::wall_touch, Walls::wall_near, Walls::wall_near_list, Walls::wall_build;
 
   Model model;
   EngineSetup setup;
 
-  // --- particles (one contiguous array per quantity)
-  std::vector<Vec3> x, v, w, f, t;  // between steps v, w hold v(t − ½Δt), ω(t − ½Δt); f, t at t
-  std::vector<double> R, m, inv_m, I, inv_I, rho;
-  std::vector<std::int64_t> id;
-  std::vector<Vec3> x0;  // positions at the last rebuild
-
-  // --- box and boundary motion
-  // Walls (R = ∞ bodies, the same contact code): wall wl lies on axis wall_axis(wl), at lo (wl
-  // even) or lo + L (wl odd): 0, 1 bottom and top along g (walls, box); 2, 3 the low and high x
-  // walls (box only). Every other axis is periodic.
-  double lo[3]{}, L[3]{};
-  double lees_offset = 0;    // x shift of the image above the top (LE), m, in [0, L_x)
-  double shear_rate = 0;     // γ̇ of the imposed flow, 1/s
-  Vec3 wall_vel[4]{};        // wall velocities, m/s (the normal component moves the wall)
-  // the walls' contact model: the pair model unless the case gives the walls their own parameters
-  Model wall_model[4]{};
-  double time = 0, strain = 0;
-  std::int64_t step_count = 0;
-  // affine deformation since the last rebuild (for the skin criterion)
-  double strain_since_build = 0, stretch_since_build = 0;
-
-  // --- neighbour list and contact history
-  std::vector<std::int32_t> pi, pj;  // pair k: i = smaller id
-  std::vector<State> hist;
-  std::vector<std::uint8_t> touch;
-  std::vector<std::int32_t> inc_start, inc;  // incidence CSR: 2k (as i) or 2k+1 (as j), ascending k
-  std::vector<State> wall_hist[4];
-  std::vector<std::uint8_t> wall_touch[4];
-  // walls: particles within R + skin of a wall at the last rebuild (the only ones that can touch
-  // one before the next; see needs_rebuild), and the walls' planes then
-  std::vector<std::uint8_t> wall_near;
-  std::vector<std::int32_t> wall_near_list;  // the same, ascending
-  double wall_build[4]{};  // wall planes at the last rebuild
-  double r_cut = 0;  // 2 R_max + skin
-  std::int64_t rebuilds = 0;
   // the threads' shares of the pairs and particles (derived from the pair list: not checkpointed),
   // and the pre-step histories of the ghost pairs (work_partition.hpp)
   WorkPartition work;
   std::vector<State> ghost_hist;
-
-  // --- ledger (cumulative since the run's start), J
-  double diss_total[4]{};
-  double ext_work = 0;
-  double remap_work = 0;  // the affine remaps' work that reaches no spring (stretch_axis), J
-  Accum last;  // the last step's sums (stress/stored filled on measure steps)
-
-  // running cost counters
-  double contact_steps = 0, pair_steps = 0;
 
   std::size_t n() const { return R.size(); }
   bool lees() const { return setup.boundary == Boundary::lees_edwards; }
@@ -166,30 +110,10 @@ class Engine {
   double flow_vx(const Vec3& p) const { return shear_rate * (comp(p, G) - g_mid()); }
 
   void load(const Sample& s) {
-    const std::size_t N = s.size();
-    x = s.x; v = s.v; w = s.w;
-    f.assign(N, {}); t.assign(N, {});
-    R = s.radius; rho = s.density; id = s.id;
-    m.resize(N); inv_m.resize(N); I.resize(N); inv_I.resize(N);
-    for (std::size_t p = 0; p < N; ++p) {
-      // sphere, or disk of unit depth (particle.hpp)
-      const MassInertia mi = particle_mass_inertia(DIM, R[p], rho[p]);
-      m[p] = mi.mass;
-      I[p] = mi.inertia;
-      inv_m[p] = 1.0 / m[p];
-      inv_I[p] = 1.0 / I[p];
-      if (DIM == 2) { x[p].z = 0; v[p].z = 0; w[p].x = 0; w[p].y = 0; }
-    }
-    lo[0] = s.lo.x; lo[1] = s.lo.y; lo[2] = s.lo.z;
-    L[0] = s.hi.x - s.lo.x; L[1] = s.hi.y - s.lo.y; L[2] = s.hi.z - s.lo.z;
-    if (DIM == 2) { lo[2] = 0; L[2] = 1; }
-    for (int wl = 0; wl < 4; ++wl) {
-      wall_hist[wl].assign(wl < n_walls() ? N : 0, State{});
-      wall_touch[wl].assign(wl < n_walls() ? N : 0, 0);
-      wall_model[wl] = model;
-    }
-    double rmax = *std::max_element(R.begin(), R.end());
-    r_cut = 2 * rmax + setup.skin;
+    load_particles(s, DIM);
+    load_box(s, DIM);
+    this->reset_walls(s.size(), n_walls(), model);
+    r_cut = 2 * *std::max_element(R.begin(), R.end()) + setup.skin;
   }
 
   // ---------------------------------------------------------------------------------------------
@@ -244,13 +168,6 @@ class Engine {
     ext_work += dke;
   }
 
-  template <class T>
-  static void permute(std::vector<T>& a, const std::vector<std::int32_t>& perm, std::vector<T>& tmp) {
-    tmp.resize(a.size());
-    for (std::size_t k = 0; k < perm.size(); ++k) tmp[k] = a[perm[k]];
-    a.swap(tmp);
-  }
-
   void rebuild() {
     const std::size_t N = n();
     wrap_positions();
@@ -284,21 +201,8 @@ class Engine {
     std::vector<std::int32_t> perm(N), fill(count.begin(), count.end() - 1);
     for (std::size_t p = 0; p < N; ++p) perm[fill[cell_of[p]]++] = static_cast<std::int32_t>(p);
     // reorder particles (stable counting sort by cell: deterministic)
-    {
-      std::vector<Vec3> tv;
-      std::vector<double> td;
-      std::vector<std::int64_t> ti;
-      std::vector<State> ts;
-      std::vector<std::uint8_t> tb;
-      permute(x, perm, tv); permute(v, perm, tv); permute(w, perm, tv);
-      permute(f, perm, tv); permute(t, perm, tv);
-      permute(R, perm, td); permute(m, perm, td); permute(inv_m, perm, td);
-      permute(I, perm, td); permute(inv_I, perm, td); permute(rho, perm, td);
-      permute(id, perm, ti);
-      for (int wl = 0; wl < n_walls(); ++wl) { permute(wall_hist[wl], perm, ts); permute(wall_touch[wl], perm, tb); }
-    }
-    std::vector<std::int32_t> new_of_old(N);
-    for (std::size_t k = 0; k < N; ++k) new_of_old[perm[k]] = static_cast<std::int32_t>(k);
+    permute_particles(perm);
+    this->permute_walls(perm, n_walls());
     const std::vector<std::int32_t>& cell_start = count;  // after the sort, cell c = [start[c], start[c+1])
 
     // pairs, row by row (row = the lower index), rows split among threads, concatenated in order
@@ -360,37 +264,8 @@ class Engine {
       npi.insert(npi.end(), bi[k].begin(), bi[k].end());
       npj.insert(npj.end(), bj[k].begin(), bj[k].end());
     }
-    // history transfer: look the pair up among the old particle's incident pairs
-    std::vector<State> nh(P, State{});
-    std::vector<std::uint8_t> nt_touch(P, 0);
-    if (!pi.empty()) {
-#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1)
-      for (std::size_t k = 0; k < P; ++k) {
-        const std::int32_t oa = perm[npi[k]], ob = perm[npj[k]];
-        for (std::int32_t e = inc_start[oa]; e < inc_start[oa + 1]; ++e) {
-          const std::int32_t ok = inc[e] >> 1;
-          if (!touch[ok]) continue;
-          if ((pi[ok] == oa && pj[ok] == ob) || (pi[ok] == ob && pj[ok] == oa)) {
-            nh[k] = hist[ok];
-            nt_touch[k] = 1;
-            break;
-          }
-        }
-      }
-    }
-    pi.swap(npi); pj.swap(npj); hist.swap(nh); touch.swap(nt_touch);
-    // incidence CSR, ascending pair index per particle
-    inc_start.assign(N + 1, 0);
-    for (std::size_t k = 0; k < P; ++k) { ++inc_start[pi[k] + 1]; ++inc_start[pj[k] + 1]; }
-    for (std::size_t p = 0; p < N; ++p) inc_start[p + 1] += inc_start[p];
-    inc.resize(2 * P);
-    {
-      std::vector<std::int32_t> pos(inc_start.begin(), inc_start.end() - 1);
-      for (std::size_t k = 0; k < P; ++k) {
-        inc[pos[pi[k]]++] = static_cast<std::int32_t>(2 * k);
-        inc[pos[pj[k]]++] = static_cast<std::int32_t>(2 * k + 1);
-      }
-    }
+    // the histories carried to the new list, the incidence rebuilt (pair_list.hpp)
+    this->replace_pairs(std::move(npi), std::move(npj), perm, N, nt);
     partition_work();
     if (!lees()) {
       wall_near.assign(N, 0);
@@ -408,9 +283,6 @@ class Engine {
       }
     }
     x0 = x;
-    strain_since_build = 0;
-    stretch_since_build = 0;
-    ++rebuilds;
   }
 
   // ---------------------------------------------------------------------------------------------
@@ -1076,16 +948,8 @@ class Engine {
 
   // The engine's arrays, capacity × element size, bytes (Timing::solver_bytes).
   std::size_t memory_bytes() const {
-    std::size_t b = 0;
-    const auto add = [&b](const auto& vec) { b += vec.capacity() * sizeof(vec[0]); };
-    for (const auto* a : {&x, &v, &w, &f, &t, &x0}) add(*a);
-    for (const auto* a : {&R, &m, &inv_m, &I, &inv_I, &rho}) add(*a);
-    add(id);
-    add(pi); add(pj); add(hist); add(touch); add(inc_start); add(inc);
-    for (int wl = 0; wl < 4; ++wl) { add(wall_hist[wl]); add(wall_touch[wl]); }
-    add(wall_near); add(wall_near_list);
-    add(ghost_hist); add(pair_acc); add(wall_acc);
-    return b + work.memory_bytes();
+    return ParticleStore::memory_bytes() + Pairs::memory_bytes() + Walls::memory_bytes() + work.memory_bytes() +
+           ghost_hist.capacity() * sizeof(State) + (pair_acc.capacity() + wall_acc.capacity()) * sizeof(Accum);
   }
 
   std::size_t contacts_now() const {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include "any_law.hpp"
 #include "driver.hpp"
@@ -102,22 +103,22 @@ struct RunState {
   std::vector<FabricCurveRow> fabric;  // one per row when the case asks for them (fabric_curves)
 };
 
-// Everything a checkpoint holds, in file order: the engine's clock, box, pair list, histories,
-// wall contacts and ledger, then the run's own state. E and RS are Engine<DIM, Model> and RunState,
-// const when writing. The order is format 08's: changing it changes the format.
+// Everything a checkpoint holds, in file order: each engine part's own field list (parts/*.hpp:
+// the box and clock, the ledger, the particles, the pair list with its histories, the wall
+// contacts), then the run's own state. E and RS are Engine<DIM, Model> and RunState, const when
+// writing. The order is format 09's: changing it changes the format.
 template <class Archive, class E, class RS>
 void checkpoint_fields(Archive& ar, E& e, RS& rs) {
-  ar(e.step_count, e.time, e.strain, e.lees_offset, e.shear_rate, e.wall_vel, e.lo, e.L);
-  ar(e.strain_since_build, e.stretch_since_build, e.rebuilds, e.r_cut);
-  ar(e.diss_total, e.ext_work, e.remap_work, e.contact_steps, e.pair_steps, e.last);
-  ar(e.x, e.v, e.w, e.f, e.t, e.R, e.m, e.inv_m, e.I, e.inv_I, e.rho, e.id, e.x0);
-  ar(e.pi, e.pj, e.hist, e.touch, e.inc_start, e.inc);
-  for (int w = 0; w < 4; ++w) ar(e.wall_hist[w], e.wall_touch[w]);
-  ar(e.wall_near, e.wall_near_list, e.wall_build);
+  using Engine = std::remove_const_t<E>;
+  BoxState::fields(ar, e);
+  Ledger::fields(ar, e);
+  ParticleStore::fields(ar, e);
+  Engine::Pairs::fields(ar, e);
+  Engine::Walls::fields(ar, e);
   ar(rs.E0, rs.V0, rs.servo_integral, rs.contact_sum, rs.contact_samples, rs.rows, rs.fabric);
 }
 
-// Checkpoint format 08: "RBCKPT08", the case key, the state (checkpoint_fields above), "END", then
+// Checkpoint format 09: "RBCKPT09", the case key, the state (checkpoint_fields above), "END", then
 // the FNV-1a 64 checksum (util/checksum.hpp) of every byte before it. A checkpoint is read only
 // when its checksum matches and its contents are consistent with the case's sample (lengths N,
 // pair indices < N, finite positions, velocities and ledger); otherwise it is an InputError
@@ -125,7 +126,7 @@ void checkpoint_fields(Archive& ar, E& e, RS& rs) {
 template <int DIM, class Model>
 void write_checkpoint(const Engine<DIM, Model>& e, const RunState& rs, const std::string& key, const std::string& path) {
   std::ostringstream o(std::ios::binary);
-  o.write("RBCKPT08", 8);
+  o.write("RBCKPT09", 8);
   put_str(o, key);
   CheckpointWriter ar{o};
   checkpoint_fields(ar, e, rs);
@@ -205,9 +206,9 @@ bool read_checkpoint(Engine<DIM, Model>& e, RunState& rs, const std::string& key
   all << file.rdbuf();
   std::string bytes = all.str();
   if (bytes.size() < 8 || bytes.compare(0, 6, "RBCKPT") != 0) throw InputError("'" + path + "' is not a rollbench checkpoint");
-  if (bytes.compare(0, 8, "RBCKPT08") != 0)
+  if (bytes.compare(0, 8, "RBCKPT09") != 0)
     throw InputError("checkpoint '" + path + "' has format " + bytes.substr(6, 2) +
-                     "; this rollbench reads format 08 only: delete the file to run the case from its start");
+                     "; this rollbench reads format 09 only: delete the file to run the case from its start");
   std::uint64_t stored = 0;
   if (bytes.size() < 8 + 8 + 3 + sizeof stored) throw InputError("checkpoint '" + path + "' is truncated (" + std::to_string(bytes.size()) + " bytes)");
   std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);

@@ -2,7 +2,7 @@
 // A checkpoint and a sample file with one byte changed at any of many offsets, or cut short,
 // are an InputError naming the file — never a run that resumes with other numbers, never a
 // crash; the untouched files still load and resume (so the tests can fail both ways).
-// The checksum and the content checks: assemblies/src/run_impl.hpp (checkpoint, format 08),
+// The checksum and the content checks: assemblies/src/run_impl.hpp (checkpoint, format 09),
 // assemblies/src/sample.cpp (sample file, format 2); assemblies/README.md.
 #include <gtest/gtest.h>
 #include <unistd.h>
