@@ -24,11 +24,12 @@ rollbench runs the case ENSEMBLE times, the k-th with the inertial number scaled
 the ensemble's window averages, t the two-sided 99.7 % Student quantile at ENSEMBLE - 1 degrees
 of freedom (a prediction interval for one more member of the ensemble).
 Why not the block means of one run: their standard error (5 blocks of one trajectory) is smaller
-than the run-to-run spread near jamming. Measured on 8 samples of this case (prepare seeds 1-7, and
-seed 7 of two solver builds), the LAMMPS case failed that criterion on 2 samples with a solver that
-passed it on the third; the verdict was set by the sample, not by the code. The ensemble's spread
+than the run-to-run spread near jamming. Measured on 8 samples of this case (prepare seeds 1-7 with
+the build of 3602079, and seed 7 of the next build, whose sample differs at round-off), that
+criterion failed on 2 of them (seed 1 and the second seed 7), while the same 3602079 build passed
+it on its own seed 7: the verdict was set by the sample, not by the code. The ensemble's spread
 is the honest width: near jamming one trajectory's sigma_gg average varies by about 10 % between
-trajectories of one sample (sd 1100-1300 N/m at 12 000 N/m, measured), so the bound on sigma_gg is
+trajectories of one sample (sd 1100-1400 N/m at 12 000 N/m, measured), so the bound on sigma_gg is
 wide (about 45 %); Z and tau/P are held to about 8 % and 15-30 %. A mapping error of the export (a
 mass, stiffness or rate off by a factor) moves them by far more.
 
