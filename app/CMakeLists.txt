@@ -51,15 +51,20 @@ endif()
 
 if(BUILD_TESTING)
   # `rollbench export` -> `mpirun -np 2 lmp` -> `rollbench import` on a 400-disk Lees–Edwards case,
-  # Z, sigma_gg and tau/P against rollbench's own run within 3 combined standard errors of the
-  # block means (app/tests/engine_export.py states the criterion); the export's and import's
-  # refusals first. Exit 77 (SKIP) without lmp or mpirun. One to three minutes (strain 2, two ranks).
+  # Z, sigma_gg and tau/P against the spread of 8 rollbench trajectories of the same case
+  # (app/tests/engine_export.py states the criterion); the export's and import's refusals first.
+  # Exit 77 (SKIP) without lmp or mpirun. About a minute (strain 2, two ranks). The sanitizer
+  # build checks memory and undefined behaviour, not statistics: there the ensemble is 2
+  # trajectories (ROLLBENCH_EXPORT_ENSEMBLE), each ~10x slower; 8 took over the 600 s timeout.
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_Interpreter_FOUND)
     add_test(NAME engine_export_lammps
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_export.py lammps $<TARGET_FILE:rollbench>
               ${CMAKE_CURRENT_BINARY_DIR}/engine_export_work ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_case.json)
     set_tests_properties(engine_export_lammps PROPERTIES LABELS "engines;cli" TIMEOUT 600 SKIP_RETURN_CODE 77)
+    if(ROLLBENCH_SANITIZE)
+      set_tests_properties(engine_export_lammps PROPERTIES ENVIRONMENT "ROLLBENCH_EXPORT_ENSEMBLE=2")
+    endif()
     add_test(NAME engine_export_liggghts
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_export.py liggghts $<TARGET_FILE:rollbench>
               ${CMAKE_CURRENT_BINARY_DIR}/engine_export_liggghts_work ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_case_walls.json)

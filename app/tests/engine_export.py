@@ -53,7 +53,11 @@ ENGINE, RB, WORK, CASE = sys.argv[1], sys.argv[2], Path(sys.argv[3]), Path(sys.a
 EXE = {"lammps": "lmp", "liggghts": "liggghts"}[ENGINE]
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_NUM_THREADS="1",
            OMPI_MCA_btl_vader_single_copy_mechanism="none")
-ENSEMBLE = 8
+# 8 trajectories; the sanitizer build sets fewer (app/CMakeLists.txt: it checks memory, not statistics)
+_ens = os.environ.get("ROLLBENCH_EXPORT_ENSEMBLE", "8")
+if not _ens.isdigit() or int(_ens) < 2:
+    sys.exit(f"FAILED: ROLLBENCH_EXPORT_ENSEMBLE = '{_ens}'; allowed an integer >= 2 (a spread needs two trajectories)")
+ENSEMBLE = int(_ens)
 # the second half of the case's strain (the first half: the transient from the prepared state)
 WINDOW = (0.5 * json.loads(CASE.read_text())["case"]["strain_end"], json.loads(CASE.read_text())["case"]["strain_end"])
 BLOCKS = 5
