@@ -63,7 +63,8 @@ if(BUILD_TESTING)
               ${CMAKE_CURRENT_BINARY_DIR}/engine_export_work ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_case.json)
     set_tests_properties(engine_export_lammps PROPERTIES LABELS "engines;cli" TIMEOUT 600 SKIP_RETURN_CODE 77)
     if(ROLLBENCH_SANITIZE)
-      set_tests_properties(engine_export_lammps PROPERTIES ENVIRONMENT "ROLLBENCH_EXPORT_ENSEMBLE=2")
+      # alone on this machine 329 s with the sanitizers (2 trajectories); beside other tests more
+      set_tests_properties(engine_export_lammps PROPERTIES ENVIRONMENT "ROLLBENCH_EXPORT_ENSEMBLE=2" TIMEOUT 1200)
     endif()
     add_test(NAME engine_export_liggghts
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/engine_export.py liggghts $<TARGET_FILE:rollbench>
