@@ -30,8 +30,10 @@ criterion failed on 2 of them (seed 1 and the second seed 7), while the same 360
 it on its own seed 7: the verdict was set by the sample, not by the code. The ensemble's spread
 is the honest width: near jamming one trajectory's sigma_gg average varies by about 10 % between
 trajectories of one sample (sd 1100-1400 N/m at 12 000 N/m, measured), so the bound on sigma_gg is
-wide (about 45 %); Z and tau/P are held to about 8 % and 15-30 %. A mapping error of the export (a
-mass, stiffness or rate off by a factor) moves them by far more.
+wide (about 45 %); Z and tau/P are held to about 8 % and 15-30 %. That is too wide to catch every
+mapping error: with the engine's k_n doubled in the deck (measured), sigma_gg rose 56 % (3.7 sd)
+and Z and tau/P stayed within 1.5 sd, so the test still passed. A sharper test needs an ensemble
+of the engine too, or a case farther from jamming (an open item, stop 24's closing note).
 
 Before the engine part (run also without the engines): export refuses, naming what the engine
 lacks, the nearest equivalent and what differs, a stress servo, Lees-Edwards on LIGGGHTS, a rolling
