@@ -130,37 +130,36 @@ BiaxialResult biaxial_impl(const Model& model, const Model& wall_model, const Sa
     Servo cons = servo;
     cons.t_int = 0;
     const double ke_static = cfg.static_kinetic_ratio * static_cast<double>(e.n()) * S3 * d_mean * d_mean;
-    std::int64_t k = 0;
-    for (;; ++k) {
-      if (k >= cfg.consolidation_max_steps) {
-        const WallStresses ws = wall_stresses(e);
-        double ke_t, ke_r;
-        e.kinetic(ke_t, ke_r);
-        throw std::runtime_error("biaxial: the isotropic consolidation did not reach sigma3 = " + format_number(S3) +
-                                 " N/m within 'consolidation_max_steps' = " + std::to_string(cfg.consolidation_max_steps) +
-                                 " (sigma1 = " + format_number(ws.sigma1) + ", sigma3 = " + format_number(ws.sigma3) +
-                                 " N/m, E_kin / E_static = " + format_number((ke_t + ke_r) / ke_static) + ")");
-      }
-      const bool servo_step = (k + 1) % servo_every == 0;
-      const bool ok = servo_step ? e.template step<true>() : e.template step<false>();
-      if (!ok) {
-        const auto fail = e.check_finite();
-        throw std::runtime_error("biaxial consolidation failed: " + (fail.failed ? fail.message : std::string("a non-finite contact force")));
-      }
-      if (!servo_step) continue;
+    // the consolidation's control policy (step_loop.hpp): every servo_every steps, stop when
+    // consolidated, else set the four walls' velocities
+    const auto after_step = [&](std::int64_t, bool measured) {
+      if (!measured) return true;
       const WallStresses ws = wall_stresses(e);
       double ke_t, ke_r;
       e.kinetic(ke_t, ke_r);
       if (std::abs(ws.sigma1 / S3 - 1) < cfg.consolidation_tolerance && std::abs(ws.sigma3 / S3 - 1) < cfg.consolidation_tolerance &&
           ke_t + ke_r < ke_static)
-        break;
+        return false;
       const double r3 = std::clamp(cons.rate(ws.sigma3), -rate, rate), r1 = std::clamp(cons.rate(ws.sigma1), -rate, rate);
       e.wall_vel[2].x = -0.5 * r3 * e.L[0];
       e.wall_vel[3].x = 0.5 * r3 * e.L[0];
       e.wall_vel[0].y = -0.5 * r1 * e.L[1];
       e.wall_vel[1].y = 0.5 * r1 * e.L[1];
+      return true;
+    };
+    const LoopResult loop = step_loop(e, cfg.consolidation_max_steps,
+                                      control_policy([&](std::int64_t next) { return next % servo_every == 0; }, after_step));
+    if (loop.end == LoopEnd::nonfinite) throw std::runtime_error("biaxial consolidation failed: " + loop.message);
+    if (loop.end == LoopEnd::reached) {
+      const WallStresses ws = wall_stresses(e);
+      double ke_t, ke_r;
+      e.kinetic(ke_t, ke_r);
+      throw std::runtime_error("biaxial: the isotropic consolidation did not reach sigma3 = " + format_number(S3) +
+                               " N/m within 'consolidation_max_steps' = " + std::to_string(cfg.consolidation_max_steps) +
+                               " (sigma1 = " + format_number(ws.sigma1) + ", sigma3 = " + format_number(ws.sigma3) +
+                               " N/m, E_kin / E_static = " + format_number((ke_t + ke_r) / ke_static) + ")");
     }
-    res.consolidation_steps = k + 1;
+    res.consolidation_steps = e.step_count;
     for (auto& wv : e.wall_vel) wv = Vec3{};
     e.step_count = 0;
     e.time = 0;
@@ -236,25 +235,19 @@ BiaxialResult biaxial_impl(const Model& model, const Model& wall_model, const Sa
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   double contact_sum = 0;
   std::int64_t contact_samples = 0;
-  while (e.step_count < total_steps) {
-    const std::int64_t next = e.step_count + 1;
-    const bool out = next % out_steps == 0 || next == total_steps;
-    const bool servo_step = next % servo_every == 0;
-    const bool ok = (out || servo_step) ? e.template step<true>() : e.template step<false>();
-    if (!ok) {
-      auto fail = e.check_finite();
-      if (!fail.failed) fail.message = "a contact's force or power is not finite at step " + std::to_string(e.step_count);
-      res.status = CaseStatus::failed_nonfinite;
-      res.message = fail.message;
-      break;
-    }
+  const auto is_out = [&](std::int64_t next) { return next % out_steps == 0 || next == total_steps; };
+  const auto is_servo = [&](std::int64_t next) { return next % servo_every == 0; };
+  // the compression's control policy (step_loop.hpp): the platens move at constant velocity; the
+  // lateral servo, rows, snapshots and position frames
+  const auto after_step = [&](std::int64_t next, bool measured) {
+    const bool out = is_out(next), servo_step = is_servo(next);
     if (!(e.L[0] > 4 * d_mean && e.L[1] > 4 * d_mean)) {
       res.status = CaseStatus::failed_nonfinite;
       res.message = "the sample collapsed at step " + std::to_string(e.step_count) + ": width " + format_number(e.L[0]) +
                     " m, height " + format_number(e.L[1]) + " m (fewer than 4 mean diameters)";
-      break;
+      return false;
     }
-    if (out || servo_step) {
+    if (measured) {
       contact_sum += e.last.n_contacts + e.last.n_wall_contacts;
       ++contact_samples;
     }
@@ -278,6 +271,12 @@ BiaxialResult biaxial_impl(const Model& model, const Model& wall_model, const Sa
     }
     if (snap_steps && (next % snap_steps == 0 || next == total_steps)) append_snapshot(e, cfg.snapshot_path);
     if (next % frame_steps == 0 || next == total_steps) add_frame();
+    return true;
+  };
+  const LoopResult loop = step_loop(e, total_steps, control_policy([&](std::int64_t next) { return is_out(next) || is_servo(next); }, after_step));
+  if (loop.end == LoopEnd::nonfinite) {
+    res.status = CaseStatus::failed_nonfinite;
+    res.message = loop.message;
   }
   const double wall = elapsed();
   for (const auto& r : res.rows) res.max_ledger_residual = std::max(res.max_ledger_residual, std::abs(r.ledger_residual));

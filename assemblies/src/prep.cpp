@@ -8,6 +8,7 @@
 #include <random>
 
 #include "driver.hpp"
+#include "step_loop.hpp"
 #include "rollbench/util/particle.hpp"
 
 namespace rollbench::assemblies {
@@ -141,14 +142,10 @@ Sample compress(const Model& model, const Model& wall_model, Sample s, const Pre
   e.start();
   const auto t0 = std::chrono::steady_clock::now();
   double P = 0;
-  for (std::int64_t step = 1; step <= cfg.max_steps; ++step) {
-    const bool measure = step % every == 0;
-    const bool ok = measure ? e.template step<true>() : e.template step<false>();
-    if (!ok) {
-      const auto f = e.check_finite();
-      throw std::runtime_error("sample preparation failed: " + (f.failed ? f.message : "non-finite contact force at step " + std::to_string(step)));
-    }
-    if (!measure) continue;
+  // The compression's control policy (step_loop.hpp): every `every` steps, the stress and kinetic
+  // energy; stop when static at the target, else stretch every axis by the servo's rate.
+  const auto after_step = [&](std::int64_t step, bool measured) {
+    if (!measured) return true;
     double sig[9];
     stress_tensor(e, sig);
     P = 0;
@@ -168,12 +165,9 @@ Sample compress(const Model& model, const Model& wall_model, Sample s, const Pre
       progress(pg);
     }
     if (phi_mode) {
-      if (phi >= cfg.target_volume_fraction) {
-        if (is_static) break;
-        continue;  // hold the volume until static
-      }
+      if (phi >= cfg.target_volume_fraction) return !is_static;  // hold the volume until static
     } else if (std::abs(P / cfg.pressure - 1.0) < cfg.pressure_tolerance && is_static) {
-      break;
+      return false;
     }
     for (int a = 0; a < DIM; ++a) {
       double rate = phi_mode ? -rate_max : std::clamp(servo.rate(sig[a]), -rate_max, rate_max);
@@ -184,7 +178,10 @@ Sample compress(const Model& model, const Model& wall_model, Sample s, const Pre
       throw std::runtime_error("sample preparation did not reach a static state at the target within 'max_steps' = " +
                                std::to_string(cfg.max_steps) + " (P = " + format_number(P) + " Pa, φ = " +
                                format_number(phi) + ", E_kin/E_static = " + format_number((ke_t + ke_r) / ke_static) + ")");
-  }
+    return true;
+  };
+  const LoopResult loop = step_loop(e, cfg.max_steps, control_policy([&](std::int64_t step) { return step % every == 0; }, after_step));
+  if (loop.end == LoopEnd::nonfinite) throw std::runtime_error("sample preparation failed: " + loop.message);
   e.wrap_positions();
   Sample out = s;
   out.lo = {e.lo[0], e.lo[1], DIM == 3 ? e.lo[2] : 0.0};

@@ -11,6 +11,7 @@
 
 #include "any_law.hpp"
 #include "driver.hpp"
+#include "step_loop.hpp"
 #include "rollbench/util/atomic_file.hpp"
 #include "rollbench/util/checksum.hpp"
 
@@ -503,22 +504,17 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
     e.wall_vel[0].x = e.wall_vel[1].x = 0;
   };
   if (e.step_count >= shear_steps && hold_steps) stop_shear();  // resumed inside the hold
-  while (e.step_count < total_steps) {
-    const std::int64_t next = e.step_count + 1;
-    const bool holding = next > shear_steps;
-    const bool out = holding ? ((next - shear_steps) % hold_out_steps == 0 || next == total_steps)
-                             : (next % out_steps == 0 || next == shear_steps);
-    const bool servo_step = servo_on && next % servo_every == 0;
-    const bool ok = (out || servo_step) ? e.template step<true>() : e.template step<false>();
-    if (!ok) {
-      auto fail = e.check_finite();
-      if (!fail.failed)
-        fail.message = "a contact's force or power is not finite at step " + std::to_string(e.step_count);
-      res.status = CaseStatus::failed_nonfinite;
-      res.message = fail.message;
-      break;
-    }
-    if (out || servo_step) {
+  // output rows: every out_steps of the shear and at its end; then hold_outputs over the hold
+  const auto is_out = [&](std::int64_t next) {
+    return next > shear_steps ? ((next - shear_steps) % hold_out_steps == 0 || next == total_steps)
+                              : (next % out_steps == 0 || next == shear_steps);
+  };
+  const auto is_servo = [&](std::int64_t next) { return servo_on && next % servo_every == 0; };
+  // The shear cell's control policy (step_loop.hpp): the stress servo, rows, snapshots, the
+  // hold, checkpoints and the asked stop.
+  const auto after_step = [&](std::int64_t next, bool measured) {
+    const bool out = is_out(next), servo_step = is_servo(next);
+    if (measured) {
       contact_sum_run += e.last.n_contacts + e.last.n_wall_contacts;
       ++contact_samples_run;
     }
@@ -565,8 +561,14 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
       write_checkpoint(e, rs, key, cfg.checkpoint_path);
       res.status = CaseStatus::interrupted;
       res.message = "stopped after step " + std::to_string(next) + " as asked; checkpoint in " + cfg.checkpoint_path;
-      break;
+      return false;
     }
+    return true;
+  };
+  const LoopResult loop = step_loop(e, total_steps, control_policy([&](std::int64_t next) { return is_out(next) || is_servo(next); }, after_step));
+  if (loop.end == LoopEnd::nonfinite) {
+    res.status = CaseStatus::failed_nonfinite;
+    res.message = loop.message;
   }
   const double wall = elapsed();
   res.rows = rs.rows;
