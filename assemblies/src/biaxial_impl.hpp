@@ -161,8 +161,7 @@ BiaxialResult biaxial_impl(const Model& model, const Model& wall_model, const Sa
     }
     res.consolidation_steps = e.step_count;
     for (auto& wv : e.wall_vel) wv = Vec3{};
-    e.step_count = 0;
-    e.time = 0;
+    e.reset_clock();
   }
   const double H0 = e.L[1], W0 = e.L[0];
   res.height0 = H0;
@@ -204,8 +203,7 @@ BiaxialResult biaxial_impl(const Model& model, const Model& wall_model, const Sa
   res.radius.resize(e.n());
   for (std::size_t k = 0; k < e.n(); ++k) res.radius[k] = e.R[slot_of_id[k]];
 
-  for (double& d : e.diss_total) d = 0.0;  // as the sheared case: the first evaluation is not work of the run
-  e.ext_work = 0.0;
+  e.reset_ledger();  // as the sheared case: the first evaluation is not work of the run
   double E0 = 0;
   {
     double ke_t, ke_r;

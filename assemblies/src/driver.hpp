@@ -142,7 +142,7 @@ struct Servo {
 // Stress tensor (compressive positive): Love–Weber contact part from the last measured step
 // plus the kinetic part about the imposed flow, divided by the particle-region volume.
 // out[0..5]: symmetric part (xx, yy, zz, xy, xz, yz); out[6..8]: antisymmetric part (xy, xz,
-// yz; engine.hpp Accum), so that σ_ab = out[sym] + out[anti] and σ_ba = out[sym] − out[anti].
+// yz; parts/ledger.hpp Accum), so that σ_ab = out[sym] + out[anti] and σ_ba = out[sym] − out[anti].
 template <int DIM, class Model>
 void stress_tensor(const Engine<DIM, Model>& e, double out[9]) {
   double ks[6];

@@ -172,7 +172,7 @@ Sample compress(const Model& model, const Model& wall_model, Sample s, const Pre
     for (int a = 0; a < DIM; ++a) {
       double rate = phi_mode ? -rate_max : std::clamp(servo.rate(sig[a]), -rate_max, rate_max);
       if (phi_mode) rate = std::max(rate, std::log(phi / cfg.target_volume_fraction) / (DIM * every * dt));
-      e.stretch_axis(a, std::exp(rate * every * dt), e.last.stress[a], e.last.stress_elastic_normal[a], e.last.remap_stiffness[a]);
+      e.stretch_axis(a, std::exp(rate * every * dt));
     }
     if (step + every > cfg.max_steps)
       throw std::runtime_error("sample preparation did not reach a static state at the target within 'max_steps' = " +

@@ -354,7 +354,7 @@ CurveRow make_row(const Engine<DIM, Model>& e, const RunState& rs, double d_mean
   r.normal_stress_g = sig[G];
   r.normal_stress_target = target;
   // σ_xg (compressive positive) is negative for v_x = γ̇ g: τ = −σ_xg resists the imposed shear.
-  // The LE images (and the walls) work against Σ F_x d_g (engine.hpp: ext power = γ̇ L_g Σ F_x
+  // The LE images (and the walls) work against Σ F_x d_g (contact_loop.hpp: ext power = γ̇ L_g Σ F_x
   // over the image pairs), i.e. σ_xg = sym + anti; σ_gx = sym − anti differs from it when the
   // laws put a net torque on the particles (M1, M2).
   const int sym = G == 1 ? 3 : 4, anti = G == 1 ? 6 : 7;
@@ -475,9 +475,7 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
     // meets its contacts fresh: Luding's elasto-plastic law puts every overlap on its virgin
     // loading curve and books the plastic work of the whole existing overlap there — measured
     // 0.19 of the ledger scale at row 0 before this reset.)
-    for (double& d : e.diss_total) d = 0.0;
-    e.ext_work = 0.0;
-    e.remap_work = 0.0;
+    e.reset_ledger();
     rs.V0 = e.volume();
     double ke_t, ke_r;
     e.kinetic(ke_t, ke_r);
@@ -552,7 +550,7 @@ CaseResult run_impl(const Model& model, const Sample& s, const CaseConfig& cfg, 
       double sig[9];
       stress_tensor(e, sig);
       const double rate = servo.rate_pi(sig[G], servo_every * dt);
-      e.stretch_axis(G, std::exp(rate * servo_every * dt), e.last.stress[G], e.last.stress_elastic_normal[G], e.last.remap_stiffness[G]);
+      e.stretch_axis(G, std::exp(rate * servo_every * dt));
       rs.servo_integral = servo.integral;
     }
     if (next == shear_steps && hold_steps) stop_shear();  // after the last shear row

@@ -2,7 +2,7 @@
 // rollbench_assemblies; used by the engine (engine.hpp), rebuilt with the pair list.
 //
 // The pair list is stored row by row: the row of pair k is the lower of its two particle indices,
-// rows ascending (engine.hpp rebuild). Rows are grouped in blocks of kRowBlock consecutive
+// rows ascending (parts/neighbour_search.hpp). Rows are grouped in blocks of kRowBlock consecutive
 // particles; a block is the unit of the ledger's sums (one Accum per block, added in block order)
 // and of the thread split, so both are the same whatever the number of threads.
 //

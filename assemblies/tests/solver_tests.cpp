@@ -397,7 +397,7 @@ TEST(AssembliesServo, HoldsNormalStressOfDenseDilatingSample) {
 
 // The servo's affine remaps change every overlap at zero relative velocity: the boundary work of
 // the elastic normal forces reaches the normal springs, that of the normal dashpots and the
-// tangential forces reaches nothing the ledger holds (engine.hpp stretch_axis). Booked apart
+// tangential forces reaches nothing the ledger holds (integrator.hpp stretch_axis). Booked apart
 // (remap_work), the ledger of a servo-controlled dense sample closes within the default
 // tolerance at both quick rates. Measured: the earlier booking of all of σ_gg dV as external
 // work left it open on every servo case; booking the tangential share apart but the dashpots'

@@ -1,5 +1,5 @@
 #!/bin/sh
-# rollbench — does GCC vectorise the contact loop (engine.hpp evaluate_chunk) for every fast-path
+# rollbench — does GCC vectorise the contact loop (contact_loop.hpp evaluate_chunk) for every fast-path
 # combination of any_law.hpp? Compiles fast_path_probe.cpp once per combination, dimension and
 # measure flag with the solver's flags (read from BUILD's flags.make) and -fopt-info, and counts
 # the loops GCC distributed evaluate_chunk's loop into and those vectorised with the CPU's widest
@@ -27,8 +27,8 @@ cxx_includes=$(sed -n 's/^CXX_INCLUDES = //p' "$flags_file")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 # the first loop over the chunk's contacts inside evaluate_chunk
-start=$(grep -n "void evaluate_chunk(" "$src/assemblies/src/engine.hpp" | head -1 | cut -d: -f1)
-line=$(awk -v s="$start" 'NR > s && /for \(int c = 0; c < n; \+\+c\)/ { print NR; exit }' "$src/assemblies/src/engine.hpp")
+start=$(grep -n "::evaluate_chunk(" "$src/assemblies/src/contact_loop.hpp" | head -1 | cut -d: -f1)
+line=$(awk -v s="$start" 'NR > s && /for \(int c = 0; c < n; \+\+c\)/ { print NR; exit }' "$src/assemblies/src/contact_loop.hpp")
 g++ $cxx_flags $cxx_includes -DPROBE_LIST "$here/fast_path_probe.cpp" -o "$tmp/list"
 status=0
 for dim in $dims; do
@@ -37,7 +37,7 @@ for dim in $dims; do
       if [ -n "$rolling_only" ] && ! echo "$rolling" | grep -q -- "$rolling_only"; then continue; fi
       out=$(g++ $cxx_flags $cxx_includes -DPROBE_INDEX="$k" -DPROBE_DIM="$dim" -DPROBE_MEASURE="$measure" -c \
               "$here/fast_path_probe.cpp" -o /dev/null -fopt-info-vec-optimized -fopt-info-loop-optimized 2>&1 |
-            grep "engine.hpp:$line:" || true)
+            grep "contact_loop.hpp:$line:" || true)
       loops=$(echo "$out" | sed -n 's/.*split to \([0-9]*\) loops.*/\1/p' | head -1)
       loops=${loops:-1}
       vec=$(echo "$out" | grep -c "loop vectorized using $width byte vectors" || true)

@@ -27,6 +27,12 @@ struct BoxState {
     if (dim == 2) { lo[2] = 0; L[2] = 1; }
   }
 
+  // The clock starts here (step 0, time 0; the strain is kept).
+  void reset_clock() {
+    step_count = 0;
+    time = 0;
+  }
+
   // The part's checkpoint fields in file order (S: this part or a class built on it, const when
   // writing).
   template <class A, class S>

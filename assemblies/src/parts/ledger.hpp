@@ -49,6 +49,14 @@ struct Ledger {
   double contact_steps = 0, pair_steps = 0;
   Accum last;  // the last step's sums (stress and stored energy filled on measure steps)
 
+  // The ledger starts here: dissipation, external and remap work zeroed (the cost counters and
+  // the last step's sums are kept).
+  void reset_ledger() {
+    for (double& d : diss_total) d = 0.0;
+    ext_work = 0.0;
+    remap_work = 0.0;
+  }
+
   // The part's checkpoint fields in file order (S: this part or a class built on it, const when
   // writing).
   template <class A, class S>

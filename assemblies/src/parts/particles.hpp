@@ -16,6 +16,10 @@
 
 namespace rollbench::assemblies::detail {
 
+// component a (0, 1, 2: x, y, z) of v
+inline double& comp(Vec3& v, int a) { return a == 0 ? v.x : (a == 1 ? v.y : v.z); }
+inline double comp(const Vec3& v, int a) { return a == 0 ? v.x : (a == 1 ? v.y : v.z); }
+
 struct ParticleStore {
   std::vector<Vec3> x, v, w, f, t;  // position m, velocity m/s, spin rad/s, force N, torque N·m
   std::vector<double> R, m, inv_m, I, inv_I, rho;  // radius m, mass kg, inertia kg·m², density kg/m³

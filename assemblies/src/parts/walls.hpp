@@ -46,6 +46,26 @@ struct WallContacts {
     }
   }
 
+  // The near-wall list of the particles at x (radii R) against the first n_walls walls, wall wl
+  // on axis[wl] at plane[wl] (even wl: the lower wall): within R + skin of a wall, or touching one.
+  void find_near_walls(const std::vector<Vec3>& x, const std::vector<double>& R, double skin, int n_walls, const int axis[4],
+                       const double plane[4]) {
+    const std::size_t N = x.size();
+    for (int wl = 0; wl < n_walls; ++wl) wall_build[wl] = plane[wl];
+    wall_near.assign(N, 0);
+    wall_near_list.clear();
+    for (std::size_t p = 0; p < N; ++p) {
+      const double reach = R[p] + skin;
+      bool near = false;
+      for (int wl = 0; wl < n_walls; ++wl) {
+        const double q = comp(x[p], axis[wl]);
+        near = near || (wl % 2 == 0 ? q - wall_build[wl] : wall_build[wl] - q) < reach || wall_touch[wl][p];
+      }
+      wall_near[p] = near ? 1 : 0;
+      if (near) wall_near_list.push_back(static_cast<std::int32_t>(p));
+    }
+  }
+
   // The part's checkpoint fields in file order (S: this part or a class built on it, const when
   // writing). The wall models are the case's, not state.
   template <class A, class S>

@@ -201,7 +201,7 @@ struct CurveRow {
   double dissipated_normal = 0, dissipated_tangential = 0, dissipated_rolling = 0, dissipated_twisting = 0;
   double external_work = 0;       // boundary (LE images, walls, servo) work on the assembly
   // the tangential forces' share of the servo's affine remaps, −Σ (sf − 1)(σ_gg − σ_gg^normal) V:
-  // work the boundary stress does that no spring receives (engine.hpp stretch_axis); not in the ledger
+  // work the boundary stress does that no spring receives (src/integrator.hpp stretch_axis); not in the ledger
   double remap_work = 0;
   double ledger_residual = 0;     // (E_kin + E_stored + E_diss − E_0 − W_ext) / scale
   static const std::vector<FieldSpec<CurveRow>>& fields();
