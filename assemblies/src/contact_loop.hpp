@@ -194,13 +194,7 @@ inline void Engine<DIM, Model>::flush_chunk(const Model& mdl, Chunk& b, double V
     if constexpr (Measure) {
       for (int q = 0; q < 4; ++q) a.stored[q] += b.stored[q][c];
       const Vec3 d{b.d[0][c], b.d[1][c], b.d[2][c]};
-      a.stress[0] += F.x * d.x; a.stress[1] += F.y * d.y; a.stress[2] += F.z * d.z;
-      a.stress[3] += 0.5 * (F.x * d.y + F.y * d.x);
-      a.stress[4] += 0.5 * (F.x * d.z + F.z * d.x);
-      a.stress[5] += 0.5 * (F.y * d.z + F.z * d.y);
-      a.stress[6] += 0.5 * (F.x * d.y - F.y * d.x);
-      a.stress[7] += 0.5 * (F.x * d.z - F.z * d.x);
-      a.stress[8] += 0.5 * (F.y * d.z - F.z * d.y);
+      a.add_virial(F.x, F.y, F.z, d.x, d.y, d.z);
       // F_n^el n_a d_a = F_n^el d_a²/|d| (n = d/|d|)
       const double inv_d2 = 1.0 / norm2(d), fel_d = b.f_el[c] * std::sqrt(inv_d2), kd2 = b.k_n[c] * inv_d2;
       a.stress_elastic_normal[0] += fel_d * d.x * d.x; a.stress_elastic_normal[1] += fel_d * d.y * d.y;
@@ -367,13 +361,7 @@ template <bool Measure>
       // Love–Weber: −f ⊗ (x_c − x_p) with x_c − x_p = −a_i n
       const double a = kin.a_i;
       const Vec3 d = a * nw;
-      acc.stress[0] += F.x * d.x; acc.stress[1] += F.y * d.y; acc.stress[2] += F.z * d.z;
-      acc.stress[3] += 0.5 * (F.x * d.y + F.y * d.x);
-      acc.stress[4] += 0.5 * (F.x * d.z + F.z * d.x);
-      acc.stress[5] += 0.5 * (F.y * d.z + F.z * d.y);
-      acc.stress[6] += 0.5 * (F.x * d.y - F.y * d.x);
-      acc.stress[7] += 0.5 * (F.x * d.z - F.z * d.x);
-      acc.stress[8] += 0.5 * (F.y * d.z - F.z * d.y);
+      acc.add_virial(F.x, F.y, F.z, d.x, d.y, d.z);
       // F_n^el n_a d_a = F_n^el d_a²/|d| (|d| = a_i)
       const double inv_d2 = 1.0 / norm2(d), fel_d = out.normal.f_elastic / a, kd2 = out.normal.k_n * inv_d2;
       acc.stress_elastic_normal[0] += fel_d * d.x * d.x; acc.stress_elastic_normal[1] += fel_d * d.y * d.y;

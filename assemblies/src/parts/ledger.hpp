@@ -28,6 +28,16 @@ struct Accum {
   double remap_stiffness[3]{};
   double wall_force[4][3]{};  // force of the particles on each wall (Engine::wall_axis), N
   double n_contacts = 0, n_sliding = 0, n_rolling = 0, n_wall_contacts = 0;
+  // one contact's F ⊗ d into `stress` (force F on the particle, d its branch vector)
+  void add_virial(double Fx, double Fy, double Fz, double dx, double dy, double dz) {
+    stress[0] += Fx * dx; stress[1] += Fy * dy; stress[2] += Fz * dz;
+    stress[3] += 0.5 * (Fx * dy + Fy * dx);
+    stress[4] += 0.5 * (Fx * dz + Fz * dx);
+    stress[5] += 0.5 * (Fy * dz + Fz * dy);
+    stress[6] += 0.5 * (Fx * dy - Fy * dx);
+    stress[7] += 0.5 * (Fx * dz - Fz * dx);
+    stress[8] += 0.5 * (Fy * dz - Fz * dy);
+  }
   void add(const Accum& o) {
     for (int c = 0; c < 4; ++c) { diss[c] += o.diss[c]; stored[c] += o.stored[c]; }
     ext_power += o.ext_power;
